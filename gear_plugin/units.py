@@ -1,0 +1,51 @@
+"""Unit conversions between SI (used everywhere in gear_plugin) and JSBSim's English units.
+
+This is the only module that knows about feet, pounds, slugs and knots. Exact definitions:
+1 ft = 0.3048 m, 1 lb = 0.45359237 kg, g0 = 9.80665 m/s², 1 kt = 1852/3600 m/s.
+"""
+from __future__ import annotations
+
+import math
+
+FT = 0.3048                      # m per ft
+INCH = 0.0254                    # m per in
+LB = 0.45359237                  # kg per lb (mass)
+G0 = 9.80665                     # m/s², standard gravity
+LBF = LB * G0                    # N per lbf
+SLUG = LBF / FT                  # kg per slug
+SLUG_FT2 = SLUG * FT * FT        # kg·m² per slug·ft²
+KT = 1852.0 / 3600.0             # m/s per knot
+RANKINE = 5.0 / 9.0              # K per °R (temperature difference)
+PSF = LBF / (FT * FT)            # Pa per lbf/ft²
+
+
+def m_to_ft(x: float) -> float:
+    return x / FT
+
+
+def ft_to_m(x: float) -> float:
+    return x * FT
+
+
+def n_to_lbf(x: float) -> float:
+    return x / LBF
+
+
+def lbf_to_n(x: float) -> float:
+    return x * LBF
+
+
+def kg_to_lb(x: float) -> float:
+    return x / LB
+
+
+def kgm2_to_slugft2(x: float) -> float:
+    return x / SLUG_FT2
+
+
+def mps_to_kt(x: float) -> float:
+    return x / KT
+
+
+def deg_to_rad(x: float) -> float:
+    return math.radians(x)
