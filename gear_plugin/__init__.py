@@ -1,0 +1,45 @@
+"""gear_plugin: a JSBSim aircraft with detailed landing-gear system models, in one simulation.
+
+Public API::
+
+    from gear_plugin import load_scenario, run_scenario
+    result = run_scenario("scenarios/paper/rto_eha.toml", overrides=["wind.speed_mps=0"])
+    result.summary["far_asd_m"]
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+from gear_plugin.scenario import Scenario, ScenarioError, load_scenario
+from gear_plugin.simulation import Result, Simulation, SimulationError
+
+__all__ = ["Result", "Scenario", "ScenarioError", "SimulationError", "load_scenario", "run_scenario"]
+__version__ = "0.1.0"
+
+
+def run_scenario(
+    scenario: Scenario | str | Path,
+    overrides: list[str] | None = None,
+    out_dir: str | Path | None = None,
+    progress: bool | None = None,
+    plots: bool = True,
+) -> Result:
+    """Run one scenario (a file path or a validated :class:`Scenario`) and return its Result.
+
+    ``overrides`` are ``dotted.key=value`` strings applied before validation (file paths only).
+    With ``out_dir``, summary.json, timeseries.csv and the plots are written there.
+    """
+    if not isinstance(scenario, Scenario):
+        scenario = load_scenario(scenario, overrides)
+    elif overrides:
+        raise ScenarioError("overrides apply to scenario files; change the Scenario object instead")
+    sim = Simulation(scenario)
+    try:
+        result = sim.run(progress=progress)
+    finally:
+        sim.close()
+    if out_dir is not None:
+        from gear_plugin.outputs import write_outputs
+
+        write_outputs(result, out_dir, plots=plots)
+    return result

@@ -1,0 +1,67 @@
+"""Command line: ``gear-plugin run FILE --out DIR [--set key=value ...]`` and ``gear-plugin fields``.
+
+User errors (bad scenario, missing aircraft, bad component variant) print one line and exit 2.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+
+from gear_plugin.components.base import ComponentError
+from gear_plugin.fdm.aircraft_copy import AircraftError
+from gear_plugin.scenario import ScenarioError, field_table
+from gear_plugin.simulation import SimulationError
+
+USER_ERRORS = (ScenarioError, AircraftError, ComponentError)
+
+
+def _cmd_run(args: argparse.Namespace) -> int:
+    from gear_plugin import run_scenario
+
+    result = run_scenario(args.scenario, overrides=args.set, out_dir=args.out, plots=not args.no_plots)
+    keys = ("end_reason", "v1_mps", "stop_time_s", "accelerate_stop_distance_m", "far_asd_m",
+            "braking_distance_m", "mean_decel_mps2", "cross_track_left_main_m", "runway_excursion")
+    print(json.dumps({k: result.summary[k] for k in keys}, indent=2))
+    for c in result.summary["checks"]:
+        print(f"{'PASS' if c['passed'] else 'FAIL'}  {c['rule']}: {c['value']} (limit {c['limit']} {c['unit']})")
+    print(f"outputs in {args.out}")
+    return 0
+
+
+def _cmd_fields(args: argparse.Namespace) -> int:
+    print("| field | type | default | meaning, unit [range] |\n| --- | --- | --- | --- |")
+    for row in field_table():
+        print("| " + " | ".join(row) + " |")
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="gear-plugin", description=__doc__.splitlines()[0])
+    sub = parser.add_subparsers(dest="command", required=True)
+    run = sub.add_parser("run", help="run one scenario file")
+    run.add_argument("scenario", help="scenario TOML file")
+    run.add_argument("--out", required=True, help="output folder")
+    run.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                     help="override a scenario field, e.g. --set wind.speed_mps=8 (repeatable)")
+    run.add_argument("--no-plots", action="store_true", help="write summary and time series only")
+    run.set_defaults(func=_cmd_run)
+    fields = sub.add_parser("fields", help="print every scenario field with unit and allowed range")
+    fields.set_defaults(func=_cmd_fields)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    try:
+        return args.func(args)
+    except USER_ERRORS as exc:
+        print(f"gear-plugin: error: {exc}", file=sys.stderr)
+        return 2
+    except SimulationError as exc:
+        print(f"gear-plugin: simulation stopped: {exc}", file=sys.stderr)
+        return 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

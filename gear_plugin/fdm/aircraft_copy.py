@@ -1,0 +1,107 @@
+"""The generated aircraft copy: the user's JSBSim XML is never edited, the plugin edits a copy.
+
+The aircraft folder (ours under ``aircraft/`` or a JSBSim shipped one) is copied into a private
+temporary directory, and the main XML is changed there with lxml:
+
+* mass scaling: every mass item (empty weight, point masses, tank contents) and the inertia tensor
+  are multiplied by k = m_target / m_xml (same geometry, same mass distribution: I scales with m);
+* any further edits asked for by the caller (for example ``<external_reactions>`` forces that the
+  detailed gear applies) through :meth:`AircraftCopy.edit`.
+"""
+from __future__ import annotations
+
+import shutil
+import tempfile
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Callable
+
+import jsbsim
+from lxml import etree
+
+from gear_plugin import units
+from gear_plugin.paths import data_dir
+
+_WEIGHT_UNIT_KG = {"LBS": units.LB, "KG": 1.0}
+
+
+class AircraftError(ValueError):
+    """The aircraft named in a scenario cannot be found or used."""
+
+
+def locate_aircraft(model: str) -> Path:
+    """Folder of aircraft ``model``: ours (aircraft/) first, then JSBSim's shipped aircraft."""
+    roots = [data_dir("aircraft"), Path(jsbsim.get_default_root_dir()) / "aircraft"]
+    for root in roots:
+        folder = root / model
+        if (folder / f"{model}.xml").is_file():
+            return folder
+    ours = sorted(p.name for p in data_dir("aircraft").iterdir() if (p / f"{p.name}.xml").is_file())
+    raise AircraftError(
+        f"aircraft '{model}': no file {model}/{model}.xml under {roots[0]} or {roots[1]}; "
+        f"ours: {', '.join(ours)} (or any JSBSim shipped aircraft name)"
+    )
+
+
+@dataclass
+class AircraftCopy:
+    """A private, editable copy of an aircraft folder. Remove it with :meth:`cleanup`."""
+
+    model: str
+    source: Path
+    root: Path = field(init=False)
+    tree: etree._ElementTree = field(init=False)
+
+    def __post_init__(self) -> None:
+        self.root = Path(tempfile.mkdtemp(prefix="gear_plugin_"))
+        shutil.copytree(self.source, self.aircraft_dir / self.model)
+        parser = etree.XMLParser(remove_blank_text=False)
+        self.tree = etree.parse(str(self.xml_path), parser)
+
+    @property
+    def aircraft_dir(self) -> Path:
+        return self.root / "aircraft"
+
+    @property
+    def xml_path(self) -> Path:
+        return self.aircraft_dir / self.model / f"{self.model}.xml"
+
+    def edit(self, change: Callable[[etree._Element], None]) -> None:
+        change(self.tree.getroot())
+
+    def scale_mass(self, mass_kg: float) -> float:
+        """Scale all masses and inertias so the total is ``mass_kg``; returns the factor k."""
+        mb = self.tree.getroot().find("mass_balance")
+        items = _mass_items(self.tree.getroot())
+        total_kg = sum(_value(e) * _WEIGHT_UNIT_KG[_unit(e, "LBS")] for e in items)
+        k = mass_kg / total_kg
+        inertia = [mb.find(tag) for tag in ("ixx", "iyy", "izz", "ixy", "ixz", "iyz")]
+        for elem in items + [e for e in inertia if e is not None]:
+            elem.text = repr(_value(elem) * k)
+        return k
+
+    def write(self) -> None:
+        self.tree.write(str(self.xml_path), xml_declaration=True, encoding="utf-8")
+
+    def cleanup(self) -> None:
+        shutil.rmtree(self.root, ignore_errors=True)
+
+
+def _mass_items(root: etree._Element) -> list[etree._Element]:
+    mb = root.find("mass_balance")
+    items = [mb.find("emptywt")] + [pm.find("weight") for pm in mb.findall("pointmass")]
+    prop = root.find("propulsion")
+    if prop is not None:
+        items += [t.find("contents") for t in prop.findall("tank") if t.find("contents") is not None]
+    return [e for e in items if e is not None]
+
+
+def _value(elem: etree._Element) -> float:
+    return float(elem.text)
+
+
+def _unit(elem: etree._Element, default: str) -> str:
+    unit = elem.get("unit", default).upper()
+    if unit not in _WEIGHT_UNIT_KG:
+        raise AircraftError(f"aircraft XML <{elem.tag} unit='{unit}'>: unit not supported; allowed: LBS, KG")
+    return unit

@@ -1,0 +1,39 @@
+"""Gear mode ``jsbsim``: JSBSim's own brakes and tyres, the baseline every result can be put beside.
+
+JSBSim's brake law (FGLGear, read in the 1.3.3 source): μ_brake = μ_roll + cmd·(μ_static − μ_roll),
+no torque, no actuator, no wheel dynamics. The brake demand goes to fcs/left|right-brake-cmd-norm.
+"""
+from __future__ import annotations
+
+from typing import Callable
+
+from lxml import etree
+
+from gear_plugin.fdm.model import AircraftModel
+
+
+class JsbsimGear:
+    """Baseline: write the brake demand to JSBSim's brake commands."""
+
+    name = "jsbsim"
+
+    def edits(self) -> list[Callable[[etree._Element], None]]:
+        return []
+
+    def attach(self, aircraft: AircraftModel) -> None:
+        p = aircraft.props
+        self._cmd = [p.node(f"fcs/{side}-brake-cmd-norm", create=True) for side in ("left", "right")]
+
+    def apply(self, demand: tuple[float, float], dt: float) -> None:
+        """Set the left / right brake demand (0..1) for the next JSBSim step."""
+        for node, value in zip(self._cmd, demand):
+            node.set_double_value(value)
+
+    def channels(self) -> dict[str, float]:
+        return {}
+
+    def summary(self) -> dict:
+        return {}
+
+    def close(self) -> None:
+        pass

@@ -1,0 +1,164 @@
+"""The aircraft level: build the JSBSim FGFDMExec from a scenario and step it.
+
+This module and :mod:`gear_plugin.units` are the JSBSim boundary: everything that leaves here is SI.
+"""
+from __future__ import annotations
+
+import math
+import os
+import shutil
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Callable
+
+import jsbsim
+from lxml import etree
+
+from gear_plugin import units
+from gear_plugin.fdm.aircraft_copy import AircraftCopy, AircraftError, locate_aircraft
+from gear_plugin.paths import data_dir
+from gear_plugin.scenario import Scenario
+
+GEAR_CLEARANCE_FT = 0.05  # initial gap between the lowest contact and the runway before the ground trim
+
+
+@dataclass(frozen=True)
+class Contact:
+    """One JSBSim contact unit, as declared in the aircraft XML (index = gear/unit[index])."""
+
+    index: int
+    name: str
+    kind: str
+    brake_group: str
+
+
+class Props:
+    """Cached property-node handles: ~40 ns a read instead of ~60-450 ns for fdm['path']."""
+
+    def __init__(self, fdm: jsbsim.FGFDMExec):
+        self._pm = fdm.get_property_manager()
+        self._nodes: dict[str, object] = {}
+
+    def node(self, path: str, create: bool = False):
+        if path not in self._nodes:
+            node = self._pm.get_node(path, create)
+            if node is None:
+                raise AircraftError(f"JSBSim property '{path}' does not exist for this aircraft")
+            self._nodes[path] = node
+        return self._nodes[path]
+
+    def has(self, path: str) -> bool:
+        return self._pm.hasNode(path)
+
+    def get(self, path: str) -> float:
+        return self.node(path).get_double_value()
+
+    def set(self, path: str, value: float) -> None:
+        self.node(path, create=True).set_double_value(float(value))
+
+
+class RunwayFrame:
+    """Runway frame: origin at brake release, ``along`` the runway heading, ``cross`` to its right.
+
+    along = n·cos ψ_rwy + e·sin ψ_rwy,   cross = −n·sin ψ_rwy + e·cos ψ_rwy   (n, e in m)
+    """
+
+    def __init__(self, heading_deg: float):
+        self.c, self.s = math.cos(math.radians(heading_deg)), math.sin(math.radians(heading_deg))
+
+    def along_cross(self, n_m: float, e_m: float) -> tuple[float, float]:
+        return n_m * self.c + e_m * self.s, -n_m * self.s + e_m * self.c
+
+
+class AircraftModel:
+    """A loaded, initialised JSBSim aircraft at brake release on the scenario's runway."""
+
+    def __init__(self, scenario: Scenario, edits: list[Callable[[etree._Element], None]] = ()):
+        self.scenario = scenario
+        self.copy = AircraftCopy(scenario.aircraft.model, locate_aircraft(scenario.aircraft.model))
+        try:
+            if scenario.aircraft.mass_kg is not None:
+                self.copy.scale_mass(scenario.aircraft.mass_kg)
+            for edit in edits:
+                self.copy.edit(edit)
+            self.copy.write()
+            self.contacts = _contacts(self.copy.tree.getroot())
+            self.fdm = self._load()
+            self.props = Props(self.fdm)
+            self.runway = RunwayFrame(scenario.runway.heading_deg)
+            self._initialise()
+        except BaseException:
+            self.copy.cleanup()
+            raise
+
+    # -- construction -----------------------------------------------------------------------
+    def _load(self) -> jsbsim.FGFDMExec:
+        root = Path(jsbsim.get_default_root_dir())
+        systems = self.copy.root / "systems"
+        for src in (root / "systems", data_dir("systems")):
+            shutil.copytree(src, systems, dirs_exist_ok=True)
+        os.environ.setdefault("JSBSIM_DEBUG", "0")
+        fdm = jsbsim.FGFDMExec(str(root), None)
+        fdm.set_debug_level(0)
+        ok = fdm.load_model_with_paths(
+            self.copy.model, str(self.copy.aircraft_dir), str(root / "engine"), str(systems), False
+        )
+        if not ok:
+            raise AircraftError(f"JSBSim could not load aircraft '{self.copy.model}' from {self.copy.source}")
+        fdm.set_dt(1.0 / self.scenario.simulation.rate_hz)
+        return fdm
+
+    def _initialise(self) -> None:
+        s, fdm = self.scenario, self.fdm
+        ic = {
+            "ic/lat-geod-deg": s.runway.latitude_deg,
+            "ic/long-gc-deg": s.runway.longitude_deg,
+            "ic/terrain-elevation-ft": units.m_to_ft(s.runway.elevation_m),
+            "ic/h-agl-ft": 30.0,
+            "ic/psi-true-deg": (s.runway.heading_deg + s.initial.misalignment_deg) % 360.0,
+            "ic/theta-deg": 0.0,
+            "ic/phi-deg": 0.0,
+            "ic/vg-kts": 0.0,
+        }
+        for path, value in ic.items():
+            fdm[path] = value
+        fdm["atmosphere/delta-T"] = s.atmosphere.isa_delta_t_k / units.RANKINE
+        wind_to = math.radians(s.wind.from_deg + 180.0)
+        fdm["atmosphere/wind-north-fps"] = units.m_to_ft(s.wind.speed_mps * math.cos(wind_to))
+        fdm["atmosphere/wind-east-fps"] = units.m_to_ft(s.wind.speed_mps * math.sin(wind_to))
+        fdm.run_ic()
+        fdm["ic/h-agl-ft"] = self._gear_height_ft() + GEAR_CLEARANCE_FT
+        fdm.run_ic()
+        try:
+            fdm.do_trim(2)  # ground trim: altitude, pitch and roll so the struts carry the weight
+        except RuntimeError as exc:
+            raise AircraftError(f"aircraft '{s.aircraft.model}': JSBSim ground trim failed ({exc})") from None
+
+    def _gear_height_ft(self) -> float:
+        """Height of the CG above the lowest contact point, ft (level attitude)."""
+        cg_z = self.fdm["inertia/cg-z-in"]
+        lowest = min(self.fdm[f"gear/unit[{c.index}]/z-position"] for c in self.contacts)
+        return (cg_z - lowest) / 12.0
+
+    # -- queries ------------------------------------------------------------------------------
+    def time_s(self) -> float:
+        return self.props.get("simulation/sim-time-sec")
+
+    def left_main(self) -> Contact:
+        """The left main gear: the left-most BOGEY of brake group LEFT."""
+        lefts = [c for c in self.contacts if c.kind == "BOGEY" and c.brake_group == "LEFT"]
+        if not lefts:
+            raise AircraftError(f"aircraft '{self.copy.model}' has no BOGEY contact with brake group LEFT")
+        return min(lefts, key=lambda c: self.fdm[f"gear/unit[{c.index}]/y-position"])
+
+    def close(self) -> None:
+        self.copy.cleanup()
+
+
+def _contacts(root: etree._Element) -> list[Contact]:
+    units_ = root.findall("./ground_reactions/contact")
+    return [
+        Contact(i, u.get("name", f"unit{i}"), u.get("type", "BOGEY").upper(),
+                (u.findtext("brake_group") or "NONE").strip().upper())
+        for i, u in enumerate(units_)
+    ]

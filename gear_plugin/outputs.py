@@ -1,0 +1,50 @@
+"""Writing a run's outputs: summary.json, timeseries.csv and the plots, each file atomically.
+
+A file is written to a temporary name in the same folder and renamed into place (os.replace), so a
+reader never sees half a file and an interrupted run leaves no partial output.
+"""
+from __future__ import annotations
+
+import csv
+import io
+import json
+import os
+import tempfile
+from pathlib import Path
+from typing import Callable
+
+from gear_plugin.simulation import Result
+
+
+def write_atomic(path: Path, write: Callable[[io.IOBase], None], binary: bool = False) -> None:
+    """Write ``path`` through ``write(file)`` into a temp file, then rename it into place."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "wb" if binary else "w", **({} if binary else {"newline": ""})) as f:
+            write(f)
+        os.replace(tmp, path)
+    except BaseException:
+        os.unlink(tmp)
+        raise
+
+
+def write_outputs(result: Result, out_dir: str | Path, plots: bool = True) -> Path:
+    """Write summary.json, timeseries.csv (and PNG plots) of ``result`` into ``out_dir``."""
+    out = Path(out_dir)
+    write_atomic(out / "timeseries.csv", lambda f: _write_csv(result, f))
+    if plots:
+        from gear_plugin.plots import write_run_plots
+
+        write_run_plots(result, out)
+    # summary last: its presence means the run's outputs are complete
+    write_atomic(out / "summary.json", lambda f: json.dump(result.summary, f, indent=2))
+    return out
+
+
+def _write_csv(result: Result, f) -> None:
+    names = list(result.timeseries)
+    w = csv.writer(f)
+    w.writerow(names)
+    cols = [result.timeseries[n] for n in names]
+    w.writerows(zip(*(c.tolist() for c in cols)))

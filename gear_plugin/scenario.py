@@ -1,0 +1,206 @@
+"""Scenario files (TOML): schema, validation with one-line errors, and ``--set`` overrides.
+
+Every field has its SI unit in its name and its allowed range in the schema; ``gear-plugin fields``
+prints the whole table (also in README.md). Unknown fields are errors, never silently ignored.
+"""
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+from typing import Any, Literal
+
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
+
+if sys.version_info >= (3, 11):
+    import tomllib
+else:  # pragma: no cover
+    import tomli as tomllib
+
+
+class ScenarioError(ValueError):
+    """Bad scenario input. ``str(err)`` is a one-line message for the user."""
+
+
+class _Section(BaseModel):
+    model_config = ConfigDict(extra="forbid", validate_assignment=True)
+
+
+class AircraftSection(_Section):
+    model: str = Field("gp_a320", description="JSBSim aircraft: folder name under aircraft/ (ours) or a JSBSim shipped aircraft")
+    mass_kg: float | None = Field(
+        None, gt=0, le=1.0e6,
+        description="take-off mass, kg; the aircraft XML mass and inertia are scaled to it (None: as in the XML)",
+    )
+
+
+class EnginesSection(_Section):
+    thrust_max_n: float = Field(111_000.0, gt=0, le=1.0e6, description="maximum thrust per engine, N (paper: 111 kN)")
+    spool_down_tau_s: float = Field(1.5, gt=0, le=30, description="first-order spool-down time constant after cut-off, s")
+    cut_times_s: list[float] = Field(
+        [26.0, 26.0], min_length=2, max_length=2,
+        description="cut-off time of [left, right] engine after brake release, s (≥ 0)",
+    )
+    reverser: bool = Field(False, description="reverse thrust after cut-off (off in the paper)")
+    spoilers: bool = Field(False, description="ground spoilers after cut-off (off in the paper)")
+
+    @field_validator("cut_times_s")
+    @classmethod
+    def _non_negative(cls, v: list[float]) -> list[float]:
+        if any(t < 0 for t in v):
+            raise ValueError("cut-off times must be ≥ 0 s")
+        return v
+
+
+class RunwaySection(_Section):
+    length_m: float = Field(1828.8, gt=100, le=6000, description="runway length, m (paper: 6000 ft)")
+    width_m: float = Field(60.96, gt=10, le=200, description="runway width, m (paper: 200 ft)")
+    elevation_m: float = Field(200.0, ge=-500, le=5000, description="runway elevation above MSL, m")
+    heading_deg: float = Field(0.0, ge=0, lt=360, description="runway true heading, deg")
+    surface: Literal["dry", "wet"] = Field("dry", description="runway surface condition")
+    latitude_deg: float = Field(45.0, ge=-89, le=89, description="latitude of the brake-release point, deg")
+    longitude_deg: float = Field(0.0, ge=-180, le=180, description="longitude of the brake-release point, deg")
+
+
+class AtmosphereSection(_Section):
+    isa_delta_t_k: float = Field(0.0, ge=-60, le=60, description="ISA temperature offset, K")
+
+
+class WindSection(_Section):
+    speed_mps: float = Field(0.0, ge=0, le=40, description="wind speed, m/s")
+    from_deg: float = Field(0.0, ge=0, lt=360, description="true direction the wind blows FROM, deg")
+
+
+class InitialSection(_Section):
+    misalignment_deg: float = Field(
+        0.0, ge=-45, le=45,
+        description="aircraft heading minus runway heading at brake release, deg (positive: nose right)",
+    )
+
+
+class ControlsSection(_Section):
+    rudder_deg: float = Field(0.0, ge=-30, le=30, description="fixed rudder deflection, deg (positive: trailing edge left, nose left)")
+
+
+class AutobrakeSection(_Section):
+    mode: Literal["rto", "off"] = Field("rto", description="RTO autobrake, or no braking")
+    thrust_drop_fraction: float = Field(
+        0.05, gt=0, lt=1,
+        description="engages when total thrust falls below (1 − this) × its running maximum, -",
+    )
+    arm_speed_mps: float = Field(20.6, ge=0, le=100, description="autobrake only engages above this ground speed, m/s (A320 RTO: 40 kt)")
+    demand: float = Field(1.0, gt=0, le=1, description="brake demand once engaged, fraction of maximum, -")
+
+
+class GearSection(_Section):
+    model: Literal["jsbsim", "detailed"] = Field("jsbsim", description="jsbsim: JSBSim's own brakes and tyres; detailed: gear_plugin models")
+
+
+class SimulationSection(_Section):
+    rate_hz: float = Field(200.0, ge=50, le=5000, description="JSBSim integration rate, Hz")
+    time_limit_s: float = Field(120.0, gt=0, le=3600, description="run ends at this time after brake release, s")
+    stop_speed_mps: float = Field(0.2, gt=0, le=5, description="full stop: ground speed below this after brake onset, m/s")
+
+
+class Scenario(_Section):
+    name: str = Field(description="scenario name, used in outputs")
+    description: str = Field("", description="free text")
+    aircraft: AircraftSection = AircraftSection()
+    engines: EnginesSection = EnginesSection()
+    runway: RunwaySection = RunwaySection()
+    atmosphere: AtmosphereSection = AtmosphereSection()
+    wind: WindSection = WindSection()
+    initial: InitialSection = InitialSection()
+    controls: ControlsSection = ControlsSection()
+    autobrake: AutobrakeSection = AutobrakeSection()
+    gear: GearSection = GearSection()
+    simulation: SimulationSection = SimulationSection()
+
+
+def load_scenario(path: str | Path, overrides: list[str] | None = None) -> Scenario:
+    """Read, override (``dotted.key=value`` strings) and validate a scenario file."""
+    path = Path(path)
+    try:
+        data = tomllib.loads(path.read_text())
+    except FileNotFoundError:
+        raise ScenarioError(f"{path}: scenario file not found") from None
+    except tomllib.TOMLDecodeError as exc:
+        raise ScenarioError(f"{path}: not valid TOML ({exc})") from None
+    for item in overrides or []:
+        apply_override(data, item, path)
+    return validate(data, str(path))
+
+
+def validate(data: dict[str, Any], origin: str) -> Scenario:
+    """Validate a scenario mapping; ``origin`` names the file in error messages."""
+    try:
+        return Scenario.model_validate(data)
+    except ValidationError as exc:
+        raise ScenarioError(_one_line(exc, data, origin)) from None
+
+
+def apply_override(data: dict[str, Any], item: str, origin: Path | str) -> None:
+    """Set ``a.b.c=value`` in ``data``; the value is read as a TOML literal, else as a string."""
+    key, sep, text = item.partition("=")
+    if not sep or not key.strip():
+        raise ScenarioError(f"{origin}: --set '{item}': expected dotted.key=value")
+    parts = key.strip().split(".")
+    node = data
+    for part in parts[:-1]:
+        node = node.setdefault(part, {})
+        if not isinstance(node, dict):
+            raise ScenarioError(f"{origin}: --set '{item}': '{part}' is not a section")
+    node[parts[-1]] = _literal(text.strip())
+
+
+def _literal(text: str) -> Any:
+    try:
+        return tomllib.loads(f"v = {text}")["v"]
+    except tomllib.TOMLDecodeError:
+        return text
+
+
+def _one_line(exc: ValidationError, data: dict[str, Any], origin: str) -> str:
+    err = exc.errors()[0]
+    loc = ".".join(str(p) for p in err["loc"])
+    value = err.get("input")
+    if err["type"] == "extra_forbidden":
+        allowed = sorted(_fields_at(err["loc"][:-1]))
+        return f"{origin}: unknown field '{loc}'; allowed here: {', '.join(allowed)}"
+    if err["type"] == "missing":
+        return f"{origin}: field '{loc}' is required"
+    more = f" (and {len(exc.errors()) - 1} more)" if len(exc.errors()) > 1 else ""
+    return f"{origin}: field '{loc}' = {value!r}: {err['msg']}{more}"
+
+
+def _fields_at(loc: tuple) -> list[str]:
+    model: type[BaseModel] = Scenario
+    for part in loc:
+        if isinstance(part, int):
+            continue
+        annotation = model.model_fields[str(part)].annotation
+        if not (isinstance(annotation, type) and issubclass(annotation, BaseModel)):
+            return []
+        model = annotation
+    return list(model.model_fields)
+
+
+def field_table() -> list[tuple[str, str, str, str]]:
+    """Rows (dotted field, type, default, description with unit and range) of the whole schema."""
+    rows: list[tuple[str, str, str, str]] = []
+    _collect(Scenario, "", rows)
+    return rows
+
+
+def _collect(model: type[BaseModel], prefix: str, rows: list) -> None:
+    for name, info in model.model_fields.items():
+        ann = info.annotation
+        if isinstance(ann, type) and issubclass(ann, BaseModel):
+            _collect(ann, f"{prefix}{name}.", rows)
+            continue
+        bounds = [f"{k} {getattr(m, k)}" for m in info.metadata for k in ("gt", "ge", "lt", "le") if getattr(m, k, None) is not None]
+        desc = info.description or ""
+        if bounds:
+            desc += f" [{', '.join(bounds)}]"
+        default = "required" if info.is_required() else repr(info.default)
+        type_name = getattr(ann, "__name__", None) or str(ann).replace("typing.", "")
+        rows.append((prefix + name, type_name, default, desc))
