@@ -11,7 +11,8 @@ from __future__ import annotations
 from pathlib import Path
 
 from gear_plugin.scenario import Scenario, ScenarioError, load_scenario
-from gear_plugin.simulation import Result, Simulation, SimulationError
+from gear_plugin.errors import SimulationError
+from gear_plugin.simulation import Result, Simulation
 
 __all__ = ["Result", "Scenario", "ScenarioError", "SimulationError", "load_scenario", "run_scenario"]
 __version__ = "0.1.0"

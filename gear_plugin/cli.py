@@ -11,7 +11,7 @@ import sys
 from gear_plugin.components.base import ComponentError
 from gear_plugin.fdm.aircraft_copy import AircraftError
 from gear_plugin.scenario import ScenarioError, field_table
-from gear_plugin.simulation import SimulationError
+from gear_plugin.errors import SimulationError
 
 USER_ERRORS = (ScenarioError, AircraftError, ComponentError)
 

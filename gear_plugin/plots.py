@@ -34,9 +34,9 @@ def write_run_plots(result: Result, out: Path) -> None:
     _save(fig, out / "speed_distance.png")
 
     fig, ax = plt.subplots(figsize=(8, 4.5))
-    ax.plot(t, ts[f"cross_{lm}_m"])
+    ax.plot(t, ts[f"cross_{lm}_m"] - ts[f"cross_{lm}_m"][0])
     ax.set_xlabel("time [s]")
-    ax.set_ylabel("left main gear cross-track [m] (+ right of centreline)")
+    ax.set_ylabel("left main gear cross-track deviation [m] (+ right)")
     ax.set_title(f"{sc.name}: left main gear cross-track")
     ax.grid(True, alpha=0.3)
     _save(fig, out / "cross_track_left_main.png")

@@ -57,7 +57,10 @@ class RunwaySection(_Section):
     elevation_m: float = Field(200.0, ge=-500, le=5000, description="runway elevation above MSL, m")
     heading_deg: float = Field(0.0, ge=0, lt=360, description="runway true heading, deg")
     surface: Literal["dry", "wet"] = Field("dry", description="runway surface condition")
-    latitude_deg: float = Field(45.0, ge=-89, le=89, description="latitude of the brake-release point, deg")
+    latitude_deg: float = Field(
+        0.0, ge=-89, le=89,
+        description="latitude of the brake-release point, deg (≠ 0 adds the horizontal Coriolis force of Earth rotation)",
+    )
     longitude_deg: float = Field(0.0, ge=-180, le=180, description="longitude of the brake-release point, deg")
 
 
@@ -79,6 +82,7 @@ class InitialSection(_Section):
 
 class ControlsSection(_Section):
     rudder_deg: float = Field(0.0, ge=-30, le=30, description="fixed rudder deflection, deg (positive: trailing edge left, nose left)")
+    nose_steering_deg: float = Field(0.0, ge=-75, le=75, description="fixed nose-wheel steering command, deg (positive: wheel turned right; gear mode detailed)")
 
 
 class AutobrakeSection(_Section):
@@ -91,8 +95,33 @@ class AutobrakeSection(_Section):
     demand: float = Field(1.0, gt=0, le=1, description="brake demand once engaged, fraction of maximum, -")
 
 
+class UnitOverride(_Section):
+    """Variant and parameter overrides for one replaced contact unit (by JSBSim contact name)."""
+
+    wheel: str | None = Field(None, description="wheel variant")
+    tyre: str | None = Field(None, description="tyre family (variant '<tyre>_<surface>')")
+    brake: str | None = Field(None, description="brake variant")
+    actuator: str | None = Field(None, description="brake actuator variant")
+    antiskid: str | None = Field(None, description="antiskid variant")
+    steering: str | None = Field(None, description="steering variant")
+    parameters: dict[str, dict[str, float]] = Field(
+        {}, description="per kind, parameter overrides in SI, e.g. parameters.brake.effectiveness = 0.95",
+    )
+
+
 class GearSection(_Section):
     model: Literal["jsbsim", "detailed"] = Field("jsbsim", description="jsbsim: JSBSim's own brakes and tyres; detailed: gear_plugin models")
+    system: str = Field("auto", description="gear-system description: a name in gear_plugin/gear_systems/, a .toml path, or auto")
+    tyre: str | None = Field(None, description="tyre family for every replaced unit (overrides the description)")
+    actuator: str | None = Field(None, description="brake actuator variant for every braked wheel")
+    antiskid: str | None = Field(None, description="antiskid variant for every braked wheel")
+    brake: str | None = Field(None, description="brake variant for every braked wheel")
+    brake_current_a: float | None = Field(
+        None, gt=0, le=1000,
+        description="actuator current at full brake demand, A, identical for every actuator (None: each actuator's own max_current_a)",
+    )
+    units: dict[str, UnitOverride] = Field({}, description="per contact unit overrides, e.g. units.RIGHT_MAIN.brake")
+    substeps: int = Field(5, ge=1, le=100, description="wheel sub-steps per JSBSim step, -")
 
 
 class SimulationSection(_Section):

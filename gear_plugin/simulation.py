@@ -21,14 +21,11 @@ from tqdm import tqdm
 from gear_plugin import units
 from gear_plugin.checks import evaluate_checks
 from gear_plugin.components.autobrake import RtoAutobrake
+from gear_plugin.errors import SimulationError
 from gear_plugin.fdm.engines import AutomatonEngines
 from gear_plugin.fdm.jsbsim_gear import JsbsimGear
 from gear_plugin.fdm.model import AircraftModel
 from gear_plugin.scenario import Scenario
-
-
-class SimulationError(RuntimeError):
-    """The simulation diverged or could not continue; the message names what and when."""
 
 
 @dataclass
@@ -65,6 +62,7 @@ class Simulation:
             self.engines = AutomatonEngines(self.aircraft.props, scenario.aircraft.model)
             self.t0 = self.aircraft.time_s()
             self.engines.configure(scenario.engines, self.t0)
+            self.aircraft.set_rudder_deg(scenario.controls.rudder_deg)
             self._bind()
         except BaseException:
             self.close()
@@ -158,6 +156,7 @@ def summarise(sc: Scenario, ts: dict[str, np.ndarray], reason: str, onset_s: flo
     asd = float(along[-1] - along[0])
     gears = sorted({k[len("cross_"):-2] for k in ts if k.startswith("cross_") and k != "cross_cg_m"})
     half_width = sc.runway.width_m / 2.0
+    lm_dev = ts[f"cross_{left_main}_m"] - ts[f"cross_{left_main}_m"][0]  # deviation from its release line
     max_cross = max(float(np.max(np.abs(ts[f"cross_{g}_m"]))) for g in gears)
     max_along = max(float(np.max(ts[f"along_{g}_m"])) for g in gears)
     out = {
@@ -177,8 +176,10 @@ def summarise(sc: Scenario, ts: dict[str, np.ndarray], reason: str, onset_s: flo
         "far_asd_m": asd + 2.0 * v1 if stopped else None,
         "braking_distance_m": None,
         "mean_decel_mps2": None,
-        "cross_track_left_main_m": float(ts[f"cross_{left_main}_m"][-1]),
-        "max_abs_cross_track_left_main_m": float(np.max(np.abs(ts[f"cross_{left_main}_m"]))),
+        "cross_track_left_main_m": float(lm_dev[-1]),
+        "max_abs_cross_track_left_main_m": float(np.max(np.abs(lm_dev))),
+        "cross_position_left_main_m": float(ts[f"cross_{left_main}_m"][-1]),
+        "cross_track_cg_m": float(ts["cross_cg_m"][-1]),
         "max_abs_cross_track_any_gear_m": max_cross,
         "max_abs_lateral_accel_cg_mps2": float(np.max(np.abs(ts["lateral_accel_cg_mps2"]))),
         "max_speed_mps": float(np.max(v)),

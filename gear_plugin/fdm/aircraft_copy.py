@@ -71,10 +71,10 @@ class AircraftCopy:
 
     def scale_mass(self, mass_kg: float) -> float:
         """Scale all masses and inertias so the total is ``mass_kg``; returns the factor k."""
-        mb = self.tree.getroot().find("mass_balance")
-        items = _mass_items(self.tree.getroot())
-        total_kg = sum(_value(e) * _WEIGHT_UNIT_KG[_unit(e, "LBS")] for e in items)
-        k = mass_kg / total_kg
+        root = self.tree.getroot()
+        mb = root.find("mass_balance")
+        items = _mass_items(root)
+        k = mass_kg / total_mass_kg(root)
         inertia = [mb.find(tag) for tag in ("ixx", "iyy", "izz", "ixy", "ixz", "iyz")]
         for elem in items + [e for e in inertia if e is not None]:
             elem.text = repr(_value(elem) * k)
@@ -85,6 +85,11 @@ class AircraftCopy:
 
     def cleanup(self) -> None:
         shutil.rmtree(self.root, ignore_errors=True)
+
+
+def total_mass_kg(root: etree._Element) -> float:
+    """Empty weight + point masses + tank contents of an aircraft XML, kg."""
+    return sum(_value(e) * _WEIGHT_UNIT_KG[_unit(e, "LBS")] for e in _mass_items(root))
 
 
 def _mass_items(root: etree._Element) -> list[etree._Element]:

@@ -101,7 +101,7 @@ class AircraftModel:
         fdm = jsbsim.FGFDMExec(str(root), None)
         fdm.set_debug_level(0)
         ok = fdm.load_model_with_paths(
-            self.copy.model, str(self.copy.aircraft_dir), str(root / "engine"), str(systems), False
+            self.copy.model, str(self.copy.aircraft_dir), str(root / "engine"), str(systems), True
         )
         if not ok:
             raise AircraftError(f"JSBSim could not load aircraft '{self.copy.model}' from {self.copy.source}")
@@ -123,9 +123,6 @@ class AircraftModel:
         for path, value in ic.items():
             fdm[path] = value
         fdm["atmosphere/delta-T"] = s.atmosphere.isa_delta_t_k / units.RANKINE
-        wind_to = math.radians(s.wind.from_deg + 180.0)
-        fdm["atmosphere/wind-north-fps"] = units.m_to_ft(s.wind.speed_mps * math.cos(wind_to))
-        fdm["atmosphere/wind-east-fps"] = units.m_to_ft(s.wind.speed_mps * math.sin(wind_to))
         fdm.run_ic()
         fdm["ic/h-agl-ft"] = self._gear_height_ft() + GEAR_CLEARANCE_FT
         fdm.run_ic()
@@ -133,12 +130,27 @@ class AircraftModel:
             fdm.do_trim(2)  # ground trim: altitude, pitch and roll so the struts carry the weight
         except RuntimeError as exc:
             raise AircraftError(f"aircraft '{s.aircraft.model}': JSBSim ground trim failed ({exc})") from None
+        # run_ic() resets the wind: set it after the initial condition (NED, the direction it blows TO)
+        wind_to = math.radians(s.wind.from_deg + 180.0)
+        fdm["atmosphere/wind-north-fps"] = units.m_to_ft(s.wind.speed_mps * math.cos(wind_to))
+        fdm["atmosphere/wind-east-fps"] = units.m_to_ft(s.wind.speed_mps * math.sin(wind_to))
 
     def _gear_height_ft(self) -> float:
         """Height of the CG above the lowest contact point, ft (level attitude)."""
         cg_z = self.fdm["inertia/cg-z-in"]
         lowest = min(self.fdm[f"gear/unit[{c.index}]/z-position"] for c in self.contacts)
         return (cg_z - lowest) / 12.0
+
+    def set_rudder_deg(self, rudder_deg: float) -> None:
+        """Hold the rudder at ``rudder_deg`` (JSBSim sign: + trailing edge left) via its FCS command."""
+        if rudder_deg == 0.0:
+            return
+        if not self.props.has("gp/rudder-max-deg"):
+            raise AircraftError(
+                f"aircraft '{self.copy.model}': controls.rudder_deg needs property gp/rudder-max-deg "
+                "(systems/gp_controls.xml) to map degrees onto fcs/rudder-cmd-norm"
+            )
+        self.props.set("fcs/rudder-cmd-norm", rudder_deg / self.props.get("gp/rudder-max-deg"))
 
     # -- queries ------------------------------------------------------------------------------
     def time_s(self) -> float:

@@ -1,0 +1,247 @@
+"""Gear mode ``detailed``: the co-simulation layer between JSBSim and the landing-gear components.
+
+The only code that talks to both sides. Per JSBSim step, for every wheel of every replaced unit:
+
+1. kinematics (JSBSim → SI): contact-point velocity v_c = v_b + ω_b × r_c (body axes, Earth-relative),
+   rotated to the local NED frame with the Euler angles, then to the wheel frame of heading
+   ψ_w = ψ + δ_steer:  vx = v_N cos ψ_w + v_E sin ψ_w,  vy = −v_N sin ψ_w + v_E cos ψ_w;
+   normal load per wheel fz = −F_z,body(strut) / n_wheels (JSBSim keeps the struts);
+2. the wheel station (antiskid → actuator → brake → implicit wheel + tyre update, sub-stepped)
+   returns the tyre forces (fx, fy) on the aircraft, mean over the step;
+3. forces (SI → JSBSim): an ``<external_reactions>`` force per wheel in the LOCAL (NED) frame,
+   F_N = fx cos ψ_w − fy sin ψ_w,  F_E = fx sin ψ_w + fy cos ψ_w, acting at the contact patch
+   (gear z + compression, wheel centre offset laterally), so braking and side forces give their
+   pitching and yawing moments. The force set after step k acts during step k+1 (co-simulation lag).
+
+JSBSim's friction, brakes and rolling resistance are switched off on the replaced units in the
+generated aircraft copy. The divergence guard stops the run on NaN, wheel-speed runaway or a normal
+load far beyond the aircraft weight, naming the wheel, the quantity and the time.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from lxml import etree
+
+from gear_plugin import units
+from gear_plugin.components.base import build
+from gear_plugin.components.wheel import WheelStation
+from gear_plugin.errors import SimulationError as DivergenceError
+from gear_plugin.fdm.model import AircraftModel
+from gear_plugin.gear_system import GearSystem, UnitSpec, load_gear_system
+from gear_plugin.scenario import Scenario
+
+RUNAWAY_MARGIN_RADPS = 20.0   # ω above (|v_contact|/R)·1.5 + this is a runaway
+OVERLOAD_FACTOR = 5.0         # fz of one unit above this × aircraft weight is divergence
+FORCE_PREFIX = "gp_tyre"
+RECORDED = ("omega", "slip", "mu", "fx", "fy", "brake_torque", "clamp_force", "current", "temperature")
+RECORD_UNITS = dict(omega="radps", slip="", mu="", fx="n", fy="n", brake_torque="nm", clamp_force="n",
+                    current="a", temperature="k")
+
+
+@dataclass
+class Wheel:
+    """One wheel of a replaced unit: its station and its JSBSim handles."""
+
+    name: str
+    unit: UnitSpec
+    index: int                 # JSBSim gear/unit[index]
+    offset_in: float           # lateral offset of the wheel centre from the contact, in
+    station: WheelStation
+    steering: object | None = None
+
+
+def _variant(sc: Scenario, unit: UnitSpec, kind: str) -> str | None:
+    """Variant of ``kind`` for ``unit``: per-unit override > scenario-wide override > description."""
+    over = sc.gear.units.get(unit.contact)
+    value = getattr(over, kind, None) if over else None
+    if value is None and kind in ("tyre", "actuator", "antiskid", "brake"):
+        value = getattr(sc.gear, kind)
+    value = value if value is not None else getattr(unit, kind)
+    if kind == "tyre":
+        value = f"{value}_{sc.runway.surface}"
+    return value
+
+
+def _component(sc: Scenario, unit: UnitSpec, kind: str):
+    variant = _variant(sc, unit, kind)
+    if variant is None:
+        return None
+    over = sc.gear.units.get(unit.contact)
+    return build(kind, variant, over.parameters.get(kind) if over else None)
+
+
+class DetailedGear:
+    """The ``detailed`` gear mode (see module docstring)."""
+
+    name = "detailed"
+
+    def __init__(self, scenario: Scenario):
+        self.sc = scenario
+        self.system: GearSystem | None = None
+        self.wheels: list[Wheel] = []
+
+    # -- generated aircraft copy ------------------------------------------------------------------
+    def edits(self):
+        return [self._edit_xml]
+
+    def _edit_xml(self, root: etree._Element) -> None:
+        """Switch off JSBSim friction on replaced units; add one LOCAL-frame force per wheel."""
+        self.system = load_gear_system(self.sc.gear.system, root)
+        unknown = sorted(set(self.sc.gear.units) - {u.contact for u in self.system.units})
+        if unknown:
+            from gear_plugin.scenario import ScenarioError
+
+            raise ScenarioError(f"scenario {self.sc.name}: gear.units names {unknown}, not units of the gear system; "
+                                f"allowed: {[u.contact for u in self.system.units]}")
+        contacts = {c.get("name"): c for c in root.findall("./ground_reactions/contact")}
+        ext = root.find("external_reactions")
+        if ext is None:
+            ext = etree.SubElement(root, "external_reactions")
+        for unit in self.system.units:
+            contact = contacts[unit.contact]
+            for tag in ("static_friction", "dynamic_friction", "rolling_friction"):
+                elem = contact.find(tag)
+                if elem is None:
+                    elem = etree.SubElement(contact, tag)
+                elem.text = "0.0"
+            for k in range(unit.wheels):
+                force = etree.SubElement(ext, "force", name=self._force_name(unit, k), frame="LOCAL")
+                loc = etree.SubElement(force, "location", unit="IN")
+                for axis in "xyz":
+                    etree.SubElement(loc, axis).text = "0.0"
+                direction = etree.SubElement(force, "direction")
+                for axis, value in zip("xyz", ("1", "0", "0")):
+                    etree.SubElement(direction, axis).text = value
+
+    @staticmethod
+    def _force_name(unit: UnitSpec, k: int) -> str:
+        return f"{FORCE_PREFIX}_{unit.contact.lower()}_{k}"
+
+    # -- run time -----------------------------------------------------------------------------------
+    def attach(self, aircraft: AircraftModel) -> None:
+        self.ac = aircraft
+        p = aircraft.props
+        index = {c.name: c.index for c in aircraft.contacts}
+        self.weight_n = units.lbf_to_n(aircraft.fdm["inertia/weight-lbs"])
+        self._gr = aircraft.fdm.get_ground_reactions()
+        self._peak_temperature: dict[str, float] = {}
+        for unit in self.system.units:
+            for k, offset in enumerate(unit.wheel_offsets_m()):
+                station = WheelStation(_component(self.sc, unit, "tyre"), _component(self.sc, unit, "wheel"),
+                                       _component(self.sc, unit, "brake"), _component(self.sc, unit, "actuator"),
+                                       _component(self.sc, unit, "antiskid"))
+                steering = _component(self.sc, unit, "steering")
+                self.wheels.append(Wheel(f"{unit.contact.lower()}_{k}", unit, index[unit.contact],
+                                         offset / units.INCH, station, steering))
+        self._bind(p)
+
+    def _bind(self, p) -> None:
+        self._body = [p.node(f"velocities/{n}") for n in ("u-fps", "v-fps", "w-fps", "p-rad_sec", "q-rad_sec", "r-rad_sec")]
+        self._euler = [p.node(f"attitude/{n}-rad") for n in ("phi", "theta", "psi")]
+        self._cg = [p.node(f"inertia/cg-{a}-in") for a in "xyz"]
+        self._h = []
+        for w in self.wheels:
+            i, f = w.index, f"external_reactions/{self._force_name(w.unit, int(w.name.rsplit('_', 1)[1]))}"
+            p.set(f"{f}/magnitude", 1.0)
+            self._h.append(dict(
+                pos=[p.node(f"gear/unit[{i}]/{a}-position") for a in "xyz"],
+                comp=p.node(f"gear/unit[{i}]/compression-ft"),
+                force=[p.node(f"{f}/{a}") for a in "xyz"],
+                loc=[p.node(f"{f}/location-{a}-in") for a in "xyz"],
+                unit=self._gr.get_gear_unit(i),
+            ))
+        self.ac.fdm["fcs/steer-cmd-norm"] = 0.0
+
+    def apply(self, demand: tuple[float, float], dt: float) -> None:
+        """Step every wheel over dt with the current aircraft state; set its force for the next step."""
+        u, v, w, pr, qr, rr = (n.get_double_value() for n in self._body)
+        phi, theta, psi = (n.get_double_value() for n in self._euler)
+        cgx, cgy, cgz = (n.get_double_value() for n in self._cg)
+        dcm = _body_to_ned(phi, theta, psi)
+        t = self.ac.time_s()
+        steer_cmd = math.radians(self.sc.controls.nose_steering_deg)
+        for wheel, h in zip(self.wheels, self._h):
+            gx, gy, gz = (n.get_double_value() for n in h["pos"])
+            comp_ft = h["comp"].get_double_value()
+            # contact point relative to the CG, body axes (x fwd, y right, z down), ft
+            rx, ry = -(gx - cgx) / 12.0, (gy + wheel.offset_in - cgy) / 12.0
+            rz = -(gz + 12.0 * comp_ft - cgz) / 12.0
+            vcx, vcy, vcz = u + qr * rz - rr * ry, v + rr * rx - pr * rz, w + pr * ry - qr * rx
+            v_n = units.ft_to_m(dcm[0][0] * vcx + dcm[0][1] * vcy + dcm[0][2] * vcz)
+            v_e = units.ft_to_m(dcm[1][0] * vcx + dcm[1][1] * vcy + dcm[1][2] * vcz)
+            delta = wheel.steering.step(steer_cmd, dt) if wheel.steering is not None else 0.0
+            c, s = math.cos(psi + delta), math.sin(psi + delta)
+            vx, vy = v_n * c + v_e * s, -v_n * s + v_e * c
+            fz = -units.lbf_to_n(h["unit"].get_body_z_force()) / wheel.unit.wheels
+            station = wheel.station
+            side = 0 if wheel.unit.brake_command == "left" else 1
+            current = demand[side] * self._current_at_full(station)
+            fx, fy, _ = station.step(fz, vx, vy, current, vx, dt, self.sc.gear.substeps)
+            self._guard(wheel, fz, vx, t)
+            if station.brake is not None:
+                peak = self._peak_temperature.get(wheel.name, station.temperature)
+                self._peak_temperature[wheel.name] = max(peak, station.temperature)
+            fn_lbf, fe_lbf = units.n_to_lbf(fx * c - fy * s), units.n_to_lbf(fx * s + fy * c)
+            h["force"][0].set_double_value(fn_lbf)
+            h["force"][1].set_double_value(fe_lbf)
+            h["loc"][0].set_double_value(gx)
+            h["loc"][1].set_double_value(gy + wheel.offset_in)
+            h["loc"][2].set_double_value(gz + 12.0 * comp_ft)
+
+    def _current_at_full(self, station: WheelStation) -> float:
+        if station.actuator is None:
+            return 0.0
+        i = self.sc.gear.brake_current_a
+        return station.actuator.max_current_a if i is None else i
+
+    def _guard(self, wheel: Wheel, fz: float, vx: float, t: float) -> None:
+        st = wheel.station
+        for quantity, value in (("wheel speed", st.omega), ("fx", st.fx), ("fy", st.fy), ("normal load", fz)):
+            if not math.isfinite(value):
+                raise DivergenceError(f"wheel {wheel.name}: {quantity} is {value} at t = {t:.3f} s")
+        limit = 1.5 * abs(vx) / st.wheel.radius + RUNAWAY_MARGIN_RADPS
+        if abs(st.omega) > limit:
+            raise DivergenceError(f"wheel {wheel.name}: wheel speed runaway, {st.omega:.1f} rad/s "
+                                  f"> {limit:.1f} rad/s at t = {t:.3f} s")
+        if fz > OVERLOAD_FACTOR * self.weight_n:
+            raise DivergenceError(f"wheel {wheel.name}: normal load {fz:.0f} N > {OVERLOAD_FACTOR} × aircraft "
+                                  f"weight at t = {t:.3f} s")
+
+    # -- records ------------------------------------------------------------------------------------
+    def channels(self) -> dict[str, float]:
+        row = {}
+        for w in self.wheels:
+            st = w.station
+            for q in RECORDED:
+                row[f"{w.name}_{q}" + (f"_{RECORD_UNITS[q]}" if RECORD_UNITS[q] else "")] = getattr(st, q)
+        return row
+
+    def summary(self) -> dict:
+        braked = [w for w in self.wheels if w.station.brake is not None]
+        return {
+            "gear_system": self.sc.gear.system,
+            "wheels": {w.name: {
+                "tyre": _variant(self.sc, w.unit, "tyre"), "brake": _variant(self.sc, w.unit, "brake"),
+                "actuator": _variant(self.sc, w.unit, "actuator"), "antiskid": _variant(self.sc, w.unit, "antiskid"),
+            } for w in self.wheels},
+            "brake_energy_j": {w.name: w.station.brake.energy_j for w in braked},
+            "peak_brake_temperature_k": dict(self._peak_temperature),
+            "energy_brake_heat_j": sum(w.station.brake_heat_j for w in self.wheels),
+            "energy_tyre_slip_work_j": sum(w.station.slip_work_j for w in self.wheels),
+            "energy_rolling_work_j": sum(w.station.rolling_work_j for w in self.wheels),
+        }
+
+    def close(self) -> None:
+        pass
+
+
+def _body_to_ned(phi: float, theta: float, psi: float) -> list[list[float]]:
+    """Direction cosine matrix body → NED (3-2-1 Euler angles ψ, θ, φ)."""
+    cf, sf, ct, st, cp, sp = math.cos(phi), math.sin(phi), math.cos(theta), math.sin(theta), math.cos(psi), math.sin(psi)
+    return [
+        [ct * cp, sf * st * cp - cf * sp, cf * st * cp + sf * sp],
+        [ct * sp, sf * st * sp + cf * cp, cf * st * sp - sf * cp],
+        [-st, sf * ct, cf * ct],
+    ]

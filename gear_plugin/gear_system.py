@@ -1,0 +1,158 @@
+"""Gear-system descriptions: which JSBSim contact units the detailed gear replaces, and with what.
+
+A description is a TOML file in ``gear_plugin/gear_systems/`` (or any path)::
+
+    description = "..."
+    [[units]]
+    contact = "LEFT_MAIN"        # JSBSim contact name in the aircraft XML
+    wheels = 2                   # wheels on this gear, each its own spin state and brake
+    wheel_spacing_m = 0.93       # lateral distance between the outermost wheel centres, m
+    wheel = "a320_main"          # variant names (components/data/<kind>/<variant>.toml)
+    tyre = "lugre"               # tyre family: the variant is "<tyre>_<runway surface>"
+    brake = "carbon"             # brake, actuator, antiskid: all or none (unbraked wheel)
+    actuator = "eha"
+    antiskid = "modulating"
+    brake_command = "left"       # which brake command drives it: "left" or "right"
+    steering = "rack_pinion"     # optional nose-wheel steering
+
+The name ``auto`` derives a description from the aircraft XML itself (see :func:`auto_units`), so
+the detailed gear attaches to any JSBSim aircraft with BOGEY contacts and LEFT / RIGHT brake groups.
+The scenario's ``[gear]`` section can override any variant for all units or per unit.
+"""
+from __future__ import annotations
+
+import math
+import sys
+from pathlib import Path
+from typing import Literal
+
+from lxml import etree
+from pydantic import BaseModel, ConfigDict, Field, ValidationError
+
+from gear_plugin import units
+
+if sys.version_info >= (3, 11):
+    import tomllib
+else:  # pragma: no cover
+    import tomli as tomllib
+
+SYSTEMS_DIR = Path(__file__).resolve().parent / "gear_systems"
+
+# ``auto`` descriptions: wheels per braked unit from its static load, at the A320 main wheel's
+# static load (73.5 t, ~92 % on 4 main wheels: 16.9 t per wheel; estimate from data.md geometry).
+AUTO_STATIC_LOAD_PER_MAIN_WHEEL_N = 16_900.0 * units.G0
+AUTO_MAIN = dict(wheel="a320_main", tyre="lugre", brake="carbon", actuator="eha", antiskid="modulating")
+AUTO_NOSE = dict(wheel="a320_nose", tyre="brush", steering="rack_pinion")
+
+
+class GearSystemError(ValueError):
+    """A gear-system description is invalid or does not fit the aircraft."""
+
+
+class UnitSpec(BaseModel):
+    """One replaced contact unit."""
+
+    model_config = ConfigDict(extra="forbid")
+    contact: str = Field(description="JSBSim contact name")
+    wheels: int = Field(2, ge=1, le=16, description="number of wheels")
+    wheel_spacing_m: float = Field(0.0, ge=0, le=10, description="lateral spread of the wheel centres, m")
+    wheel: str
+    tyre: str
+    brake: str | None = None
+    actuator: str | None = None
+    antiskid: str | None = None
+    brake_command: Literal["left", "right"] | None = None
+    steering: str | None = None
+
+    def wheel_offsets_m(self) -> list[float]:
+        """Lateral offsets of the wheel centres from the contact point, m (evenly spread)."""
+        if self.wheels == 1:
+            return [0.0]
+        step = self.wheel_spacing_m / (self.wheels - 1)
+        return [-0.5 * self.wheel_spacing_m + k * step for k in range(self.wheels)]
+
+
+class GearSystem(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+    description: str = ""
+    units: list[UnitSpec] = Field(min_length=1)
+
+
+def load_gear_system(name: str, aircraft_xml: etree._Element) -> GearSystem:
+    """The description ``name`` (file stem in gear_systems/, a path, or ``auto``), checked against the XML."""
+    if name == "auto":
+        system = GearSystem(description="derived from the aircraft XML", units=auto_units(aircraft_xml))
+    else:
+        path = Path(name) if name.endswith(".toml") else SYSTEMS_DIR / f"{name}.toml"
+        if not path.is_file():
+            known = sorted(p.stem for p in SYSTEMS_DIR.glob("*.toml"))
+            raise GearSystemError(f"gear system '{name}': no file {path}; allowed: auto, {', '.join(known)}")
+        try:
+            system = GearSystem.model_validate(tomllib.loads(path.read_text()))
+        except (ValidationError, tomllib.TOMLDecodeError) as exc:
+            raise GearSystemError(f"{path}: {_first_error(exc)}") from None
+    names = [c.get("name") for c in aircraft_xml.findall("./ground_reactions/contact")]
+    for unit in system.units:
+        if unit.contact not in names:
+            raise GearSystemError(f"gear system '{name}': contact '{unit.contact}' not in the aircraft; allowed: {names}")
+    return system
+
+
+def _first_error(exc: Exception) -> str:
+    if isinstance(exc, ValidationError):
+        e = exc.errors()[0]
+        return f"field '{'.'.join(map(str, e['loc']))}' = {e.get('input')!r}: {e['msg']}"
+    return f"not valid TOML ({exc})"
+
+
+def auto_units(root: etree._Element) -> list[UnitSpec]:
+    """Replace every BOGEY with brake group LEFT / RIGHT (braked mains) and every steerable unbraked
+    BOGEY (nose). Braked units get max(2, round(static load / A320 main-wheel load)) wheels; the static
+    loads come from the moment balance of the weight about the units' x positions (level, at rest)."""
+    contacts = root.findall("./ground_reactions/contact")
+    bogeys = [c for c in contacts if c.get("type", "BOGEY").upper() == "BOGEY"]
+    mains = [c for c in bogeys if _brake_group(c) in ("LEFT", "RIGHT")]
+    noses = [c for c in bogeys if _brake_group(c) == "NONE" and _max_steer_deg(c) > 0.0]
+    if not mains:
+        raise GearSystemError("gear system 'auto': the aircraft has no BOGEY contact with brake group LEFT or RIGHT")
+    loads = _static_loads(root, mains + noses)
+    out = []
+    for c in mains:
+        n = max(2, round(loads[c.get("name")] / AUTO_STATIC_LOAD_PER_MAIN_WHEEL_N))
+        out.append(UnitSpec(contact=c.get("name"), wheels=n, wheel_spacing_m=0.93 * (n > 1),
+                            brake_command=_brake_group(c).lower(), **AUTO_MAIN))
+    out += [UnitSpec(contact=c.get("name"), wheels=2, wheel_spacing_m=0.50, **AUTO_NOSE) for c in noses]
+    return out
+
+
+def _brake_group(c: etree._Element) -> str:
+    return (c.findtext("brake_group") or "NONE").strip().upper()
+
+
+def _max_steer_deg(c: etree._Element) -> float:
+    return float(c.findtext("max_steer") or 0.0)
+
+
+def _x_m(elem: etree._Element) -> float:
+    scale = {"IN": units.INCH, "M": 1.0, "FT": units.FT}[elem.get("unit", "IN").upper()]
+    return float(elem.findtext("x")) * scale
+
+
+def _static_loads(root: etree._Element, contacts: list[etree._Element]) -> dict[str, float]:
+    """Static normal load per contact, N: weight split between the nose group and the main group by
+    the lever rule about the CG x (mains share their part equally). Mass from mass_balance."""
+    from gear_plugin.fdm.aircraft_copy import total_mass_kg
+
+    weight = total_mass_kg(root) * units.G0
+    cg_x = _x_m(root.find("mass_balance/location"))
+    xs = {c.get("name"): _x_m(c.find("location")) for c in contacts}
+    mains = [n for n, c in zip(xs, contacts) if _brake_group(c) != "NONE"]
+    noses = [n for n in xs if n not in mains]
+    x_main = sum(xs[n] for n in mains) / len(mains)
+    if not noses:
+        return {n: weight / len(mains) for n in mains}
+    x_nose = sum(xs[n] for n in noses) / len(noses)
+    main_share = (cg_x - x_nose) / (x_main - x_nose) if not math.isclose(x_main, x_nose) else 1.0
+    loads = {n: weight * main_share / len(mains) for n in mains}
+    loads.update({n: weight * (1.0 - main_share) / len(noses) for n in noses})
+    return loads
