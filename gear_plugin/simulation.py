@@ -80,7 +80,7 @@ class Simulation:
         self._cgx, self._cgy = p.node("inertia/cg-x-in"), p.node("inertia/cg-y-in")
         self._gears = [
             (slug(c.name), p.node(f"gear/unit[{c.index}]/x-position"), p.node(f"gear/unit[{c.index}]/y-position"))
-            for c in self.aircraft.contacts
+            for c in self.aircraft.bogeys()
         ]
         self.left_main = slug(self.aircraft.left_main().name)
 

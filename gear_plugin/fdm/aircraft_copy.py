@@ -3,8 +3,9 @@
 The aircraft folder (ours under ``aircraft/`` or a JSBSim shipped one) is copied into a private
 temporary directory, and the main XML is changed there with lxml:
 
-* mass scaling: every mass item (empty weight, point masses, tank contents) and the inertia tensor
-  are multiplied by k = m_target / m_xml (same geometry, same mass distribution: I scales with m);
+* mass scaling: empty weight and point masses are scaled so that with the fuel as loaded the total
+  is m_target; the inertia tensor is multiplied by m_target / m_xml (same geometry and distribution);
+* <input> / <output> elements removed (no sockets, no JSBSim log files);
 * any further edits asked for by the caller (for example ``<external_reactions>`` forces that the
   detailed gear applies) through :meth:`AircraftCopy.edit`.
 """
@@ -70,15 +71,31 @@ class AircraftCopy:
         change(self.tree.getroot())
 
     def scale_mass(self, mass_kg: float) -> float:
-        """Scale all masses and inertias so the total is ``mass_kg``; returns the factor k."""
+        """Scale empty weight and point masses (fuel stays as loaded) so the total is ``mass_kg``, and the
+        inertia tensor by m_target / m_xml; returns the structural mass factor k."""
         root = self.tree.getroot()
         mb = root.find("mass_balance")
-        items = _mass_items(root)
-        k = mass_kg / total_mass_kg(root)
-        inertia = [mb.find(tag) for tag in ("ixx", "iyy", "izz", "ixy", "ixz", "iyz")]
-        for elem in items + [e for e in inertia if e is not None]:
+        structure = [mb.find("emptywt")] + [pm.find("weight") for pm in mb.findall("pointmass")]
+        structure = [e for e in structure if e is not None]
+        fuel_kg = total_mass_kg(root) - _kg(structure)
+        if mass_kg <= fuel_kg:
+            raise AircraftError(
+                f"aircraft '{self.model}': aircraft.mass_kg = {mass_kg} is not above its fuel load {fuel_kg:.0f} kg"
+            )
+        k_inertia = mass_kg / total_mass_kg(root)
+        k = (mass_kg - fuel_kg) / _kg(structure)
+        for elem in structure:
             elem.text = repr(_value(elem) * k)
+        for elem in (mb.find(tag) for tag in ("ixx", "iyy", "izz", "ixy", "ixz", "iyz")):
+            if elem is not None:
+                elem.text = repr(_value(elem) * k_inertia)
         return k
+
+    def strip_io(self) -> None:
+        """Remove <input> and <output> elements: a run opens no sockets and writes no JSBSim logs."""
+        root = self.tree.getroot()
+        for elem in root.findall("input") + root.findall("output"):
+            root.remove(elem)
 
     def write(self) -> None:
         self.tree.write(str(self.xml_path), xml_declaration=True, encoding="utf-8")
@@ -89,7 +106,11 @@ class AircraftCopy:
 
 def total_mass_kg(root: etree._Element) -> float:
     """Empty weight + point masses + tank contents of an aircraft XML, kg."""
-    return sum(_value(e) * _WEIGHT_UNIT_KG[_unit(e, "LBS")] for e in _mass_items(root))
+    return _kg(_mass_items(root))
+
+
+def _kg(elems: list[etree._Element]) -> float:
+    return sum(_value(e) * _WEIGHT_UNIT_KG[_unit(e, "LBS")] for e in elems)
 
 
 def _mass_items(root: etree._Element) -> list[etree._Element]:

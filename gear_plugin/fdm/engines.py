@@ -6,9 +6,10 @@ SI and reads the thrust back in N.
 """
 from __future__ import annotations
 
+from lxml import etree
+
 from gear_plugin import units
 from gear_plugin.fdm.aircraft_copy import AircraftError
-from gear_plugin.fdm.model import Props
 from gear_plugin.scenario import EnginesSection
 
 SIDES = ("left", "right")
@@ -17,7 +18,7 @@ SIDES = ("left", "right")
 class AutomatonEngines:
     """Two engines driven by systems/gp_engines.xml (properties under gp/)."""
 
-    def __init__(self, props: Props, model: str):
+    def __init__(self, props, model: str):
         if not props.has("gp/engine-left/cutoff-time-s"):
             raise AircraftError(
                 f"aircraft '{model}' has no gp engine automaton (systems/gp_engines.xml, property "
@@ -38,3 +39,55 @@ class AutomatonEngines:
 
     def thrust_n(self) -> tuple[float, float]:
         return tuple(units.lbf_to_n(n.get_double_value()) for n in self._thrust)
+
+
+def install_automaton(root) -> None:
+    """Give an aircraft XML without the automaton (a JSBSim shipped airliner) our engine model.
+
+    Adds ``<system file="gp_engines"/>`` and two BODY-frame thrust forces, one per side, at the mean
+    thruster location of that side's engines, each n_side × the automaton's per-engine thrust
+    (an engine on the centreline counts half to each side). The aircraft's own engines stay in the
+    XML (its systems may read their properties) and are shut down at run time by
+    :func:`shut_down_native_engines`.
+    """
+    if any(s.get("file") == "gp_engines" for s in root.findall("system")):
+        return
+    sides = {"left": [], "right": []}
+    for engine in root.findall("./propulsion/engine"):
+        loc = engine.find("thruster/location")
+        if loc is None:
+            loc = engine.find("location")
+        scale = {"IN": units.INCH, "M": 1.0, "FT": units.FT}[loc.get("unit", "IN").upper()]
+        xyz = [float(loc.findtext(a)) * scale for a in "xyz"]
+        weights = {"left": 1.0} if xyz[1] < 0 else {"right": 1.0} if xyz[1] > 0 else {"left": 0.5, "right": 0.5}
+        for side, wgt in weights.items():
+            sides[side].append((wgt, xyz))
+    if not sides["left"] or not sides["right"]:
+        raise AircraftError("aircraft has no engines on both sides: cannot install the engine automaton")
+    etree.SubElement(root, "system", file="gp_engines")
+    ext = root.find("external_reactions")
+    if ext is None:
+        ext = etree.SubElement(root, "external_reactions")
+    for side, items in sides.items():
+        n = sum(w for w, _ in items)
+        mean = [sum(w * p[k] for w, p in items) / n for k in range(3)]
+        force = etree.SubElement(ext, "force", name=f"thrust_{side}", frame="BODY")
+        product = etree.SubElement(etree.SubElement(force, "function"), "product")
+        etree.SubElement(product, "property").text = f"gp/engine-{side}/thrust-lbf"
+        etree.SubElement(product, "value").text = repr(n)
+        loc = etree.SubElement(force, "location", unit="M")
+        for axis, value in zip("xyz", mean):
+            etree.SubElement(loc, axis).text = repr(value)
+        direction = etree.SubElement(force, "direction")
+        for axis, value in zip("xyz", ("1", "0", "0")):
+            etree.SubElement(direction, axis).text = value
+
+
+def shut_down_native_engines(fdm) -> None:
+    """Cut off every JSBSim engine of the aircraft (their thrust is replaced by the automaton)."""
+    n = int(fdm["propulsion/num-engines"]) if fdm.get_property_manager().hasNode("propulsion/num-engines") else 0
+    for i in range(n):
+        fdm[f"fcs/throttle-cmd-norm[{i}]"] = 0.0
+    if n:
+        fdm["propulsion/active_engine"] = -1
+        fdm["propulsion/cutoff_cmd"] = 1

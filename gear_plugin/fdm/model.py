@@ -16,6 +16,7 @@ from lxml import etree
 
 from gear_plugin import units
 from gear_plugin.fdm.aircraft_copy import AircraftCopy, AircraftError, locate_aircraft
+from gear_plugin.fdm.engines import install_automaton, shut_down_native_engines
 from gear_plugin.paths import data_dir
 from gear_plugin.scenario import Scenario
 
@@ -77,9 +78,10 @@ class AircraftModel:
         self.scenario = scenario
         self.copy = AircraftCopy(scenario.aircraft.model, locate_aircraft(scenario.aircraft.model))
         try:
+            self.copy.strip_io()
             if scenario.aircraft.mass_kg is not None:
                 self.copy.scale_mass(scenario.aircraft.mass_kg)
-            for edit in edits:
+            for edit in (install_automaton, *edits):
                 self.copy.edit(edit)
             self.copy.write()
             self.contacts = _contacts(self.copy.tree.getroot())
@@ -124,6 +126,7 @@ class AircraftModel:
             fdm[path] = value
         fdm["atmosphere/delta-T"] = s.atmosphere.isa_delta_t_k / units.RANKINE
         fdm.run_ic()
+        shut_down_native_engines(fdm)
         fdm["ic/h-agl-ft"] = self._gear_height_ft() + GEAR_CLEARANCE_FT
         fdm.run_ic()
         try:
@@ -138,7 +141,7 @@ class AircraftModel:
     def _gear_height_ft(self) -> float:
         """Height of the CG above the lowest contact point, ft (level attitude)."""
         cg_z = self.fdm["inertia/cg-z-in"]
-        lowest = min(self.fdm[f"gear/unit[{c.index}]/z-position"] for c in self.contacts)
+        lowest = min(self.fdm[f"gear/unit[{c.index}]/z-position"] for c in self.bogeys())
         return (cg_z - lowest) / 12.0
 
     def set_rudder_deg(self, rudder_deg: float) -> None:
@@ -156,9 +159,13 @@ class AircraftModel:
     def time_s(self) -> float:
         return self.props.get("simulation/sim-time-sec")
 
+    def bogeys(self) -> list[Contact]:
+        """The wheeled contact units (JSBSim publishes positions for these only)."""
+        return [c for c in self.contacts if c.kind == "BOGEY"]
+
     def left_main(self) -> Contact:
         """The left main gear: the left-most BOGEY of brake group LEFT."""
-        lefts = [c for c in self.contacts if c.kind == "BOGEY" and c.brake_group == "LEFT"]
+        lefts = [c for c in self.bogeys() if c.brake_group == "LEFT"]
         if not lefts:
             raise AircraftError(f"aircraft '{self.copy.model}' has no BOGEY contact with brake group LEFT")
         return min(lefts, key=lambda c: self.fdm[f"gear/unit[{c.index}]/y-position"])
