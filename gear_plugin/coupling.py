@@ -28,7 +28,7 @@ from gear_plugin import units
 from gear_plugin.components.base import build
 from gear_plugin.components.wheel import WheelStation
 from gear_plugin.errors import SimulationError as DivergenceError
-from gear_plugin.fdm.model import AircraftModel
+from gear_plugin.fdm.model import AircraftModel, slug
 from gear_plugin.gear_system import GearSystem, UnitSpec, load_gear_system
 from gear_plugin.scenario import Scenario
 
@@ -56,8 +56,9 @@ def _variant(sc: Scenario, unit: UnitSpec, kind: str) -> str | None:
     """Variant of ``kind`` for ``unit``: per-unit override > scenario-wide override > description."""
     over = sc.gear.units.get(unit.contact)
     value = getattr(over, kind, None) if over else None
-    if value is None and kind in ("tyre", "actuator", "antiskid", "brake"):
-        value = getattr(sc.gear, kind)
+    braked_kind = kind in ("actuator", "antiskid", "brake")
+    if value is None and (kind == "tyre" or (braked_kind and unit.brake is not None)):
+        value = getattr(sc.gear, kind)  # scenario-wide: every unit, brake chain only on braked units
     value = value if value is not None else getattr(unit, kind)
     if kind == "tyre":
         value = f"{value}_{sc.runway.surface}"
@@ -117,7 +118,7 @@ class DetailedGear:
 
     @staticmethod
     def _force_name(unit: UnitSpec, k: int) -> str:
-        return f"{FORCE_PREFIX}_{unit.contact.lower()}_{k}"
+        return f"{FORCE_PREFIX}_{slug(unit.contact)}_{k}"
 
     # -- run time -----------------------------------------------------------------------------------
     def attach(self, aircraft: AircraftModel) -> None:
@@ -127,13 +128,14 @@ class DetailedGear:
         self.weight_n = units.lbf_to_n(aircraft.fdm["inertia/weight-lbs"])
         self._gr = aircraft.fdm.get_ground_reactions()
         self._peak_temperature: dict[str, float] = {}
+        self._at_onset: dict[str, float] | None = None
         for unit in self.system.units:
             for k, offset in enumerate(unit.wheel_offsets_m()):
                 station = WheelStation(_component(self.sc, unit, "tyre"), _component(self.sc, unit, "wheel"),
                                        _component(self.sc, unit, "brake"), _component(self.sc, unit, "actuator"),
                                        _component(self.sc, unit, "antiskid"))
                 steering = _component(self.sc, unit, "steering")
-                self.wheels.append(Wheel(f"{unit.contact.lower()}_{k}", unit, index[unit.contact],
+                self.wheels.append(Wheel(f"{slug(unit.contact)}_{k}", unit, index[unit.contact],
                                          offset / units.INCH, station, steering))
         self._bind(p)
 
@@ -162,6 +164,8 @@ class DetailedGear:
         dcm = _body_to_ned(phi, theta, psi)
         t = self.ac.time_s()
         steer_cmd = math.radians(self.sc.controls.nose_steering_deg)
+        if self._at_onset is None and max(demand) > 0.0:
+            self._at_onset = self._energies()
         for wheel, h in zip(self.wheels, self._h):
             gx, gy, gz = (n.get_double_value() for n in h["pos"])
             comp_ft = h["comp"].get_double_value()
@@ -228,10 +232,28 @@ class DetailedGear:
             } for w in self.wheels},
             "brake_energy_j": {w.name: w.station.brake.energy_j for w in braked},
             "peak_brake_temperature_k": dict(self._peak_temperature),
-            "energy_brake_heat_j": sum(w.station.brake_heat_j for w in self.wheels),
-            "energy_tyre_slip_work_j": sum(w.station.slip_work_j for w in self.wheels),
-            "energy_rolling_work_j": sum(w.station.rolling_work_j for w in self.wheels),
+            "energy_j": self._energies(),
+            "energy_after_onset_j": self._since_onset(),
         }
+
+    def _energies(self) -> dict[str, float]:
+        """Energy accumulators summed over all wheels, J, and the wheels' spin energy ½ΣIω²."""
+        st = [w.station for w in self.wheels]
+        return {
+            "brake_heat_j": sum(s.brake_heat_j for s in st),
+            "tyre_slip_work_j": sum(s.slip_work_j for s in st),
+            "rolling_work_j": sum(s.rolling_work_j for s in st),
+            "wheel_kinetic_j": sum(s.kinetic_energy_j for s in st),
+        }
+
+    def _since_onset(self) -> dict[str, float] | None:
+        """Energies from brake onset to the end of the run (J), and the wheels' spin energy at onset."""
+        if self._at_onset is None:
+            return None
+        now = self._energies()
+        out = {k: now[k] - self._at_onset[k] for k in ("brake_heat_j", "tyre_slip_work_j", "rolling_work_j")}
+        out["wheel_kinetic_at_onset_j"] = self._at_onset["wheel_kinetic_j"] - now["wheel_kinetic_j"]
+        return out
 
     def close(self) -> None:
         pass

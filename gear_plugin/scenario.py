@@ -121,7 +121,7 @@ class GearSection(_Section):
         description="actuator current at full brake demand, A, identical for every actuator (None: each actuator's own max_current_a)",
     )
     units: dict[str, UnitOverride] = Field({}, description="per contact unit overrides, e.g. units.RIGHT_MAIN.brake")
-    substeps: int = Field(5, ge=1, le=100, description="wheel sub-steps per JSBSim step, -")
+    substeps: int = Field(1, ge=1, le=100, description="wheel sub-steps per JSBSim step (the wheel update also halves its step on its own error estimate), -")
 
 
 class SimulationSection(_Section):

@@ -11,7 +11,6 @@ time limit, and says which.
 from __future__ import annotations
 
 import math
-import re
 import sys
 from dataclasses import dataclass, field
 
@@ -24,7 +23,7 @@ from gear_plugin.components.autobrake import RtoAutobrake
 from gear_plugin.errors import SimulationError
 from gear_plugin.fdm.engines import AutomatonEngines
 from gear_plugin.fdm.jsbsim_gear import JsbsimGear
-from gear_plugin.fdm.model import AircraftModel
+from gear_plugin.fdm.model import AircraftModel, slug
 from gear_plugin.scenario import Scenario
 
 
@@ -44,10 +43,6 @@ def make_gear(scenario: Scenario):
     from gear_plugin.coupling import DetailedGear  # the detailed mode needs the component library
 
     return DetailedGear(scenario)
-
-
-def slug(name: str) -> str:
-    return re.sub(r"[^a-z0-9]+", "_", name.lower()).strip("_")
 
 
 class Simulation:
@@ -83,6 +78,8 @@ class Simulation:
             for c in self.aircraft.bogeys()
         ]
         self.left_main = slug(self.aircraft.left_main().name)
+        self._uvw = [p.node(f"velocities/{a}-fps") for a in "uvw"]
+        self._f_aero = [p.node(f"forces/fb{a}-aero-lbs") for a in "xyz"]
 
     def state(self) -> dict[str, float]:
         """The aircraft state in SI, runway frame."""
@@ -101,6 +98,10 @@ class Simulation:
         row["ground_speed_mps"] = units.ft_to_m(self._vg.get_double_value())
         row["heading_deg"] = math.degrees(psi) % 360.0
         row["lateral_accel_cg_mps2"] = self._ny.get_double_value() * units.G0
+        # power of the aerodynamic forces on the aircraft, F_aero·v (body axes, Earth-relative velocity)
+        row["aero_power_w"] = units.lbf_to_n(units.ft_to_m(
+            sum(f.get_double_value() * v.get_double_value() for f, v in zip(self._f_aero, self._uvw))))
+        row["u_body_mps"] = units.ft_to_m(self._uvw[0].get_double_value())
         return row
 
     def run(self, progress: bool | None = None) -> Result:

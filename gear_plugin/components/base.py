@@ -180,6 +180,10 @@ def build(kind: str, variant: str, overrides: Mapping[str, float] | None = None)
                 f"{kind} variant '{variant}': override '{name}' is not a parameter; "
                 f"allowed: {sorted(values)}"
             )
+        if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+            raise ComponentError(
+                f"{kind} variant '{variant}': override '{name}' = {value!r}; expected a finite number"
+            )
         values[name] = float(value)
     return model_class(kind, v.model)(values)
 

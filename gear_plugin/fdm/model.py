@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import math
 import os
+import re
 import shutil
 from dataclasses import dataclass
 from pathlib import Path
@@ -21,6 +22,11 @@ from gear_plugin.paths import data_dir
 from gear_plugin.scenario import Scenario
 
 GEAR_CLEARANCE_FT = 0.05  # initial gap between the lowest contact and the runway before the ground trim
+
+
+def slug(name: str) -> str:
+    """A contact name as a JSBSim property / column name: lower case, [a-z0-9_]."""
+    return re.sub(r"[^a-z0-9]+", "_", name.lower()).strip("_")
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,120 @@
+"""Gear mode detailed: energy conservation, symmetry, step-size convergence, per-wheel records,
+shipped JSBSim aircraft, divergence guard."""
+from __future__ import annotations
+
+import re
+
+import numpy as np
+import pytest
+
+from gear_plugin import run_scenario
+from gear_plugin.components.base import ComponentError
+from gear_plugin.coupling import DetailedGear, Wheel
+from gear_plugin.errors import SimulationError
+from gear_plugin.gear_system import UnitSpec
+from gear_plugin.paths import data_dir
+
+CALM = data_dir("scenarios") / "rto_calm_jsbsim.toml"  # equator, runway 090: no Earth-rotation asymmetry
+PAPER = data_dir("scenarios") / "paper"
+DETAILED = ["gear.model=detailed", "gear.system=gp_a320"]
+SHORT = ["engines.cut_times_s=[12.0,12.0]"]  # V1 ≈ 34 m/s: the same physics in a third of the time
+
+
+def _run(path, *overrides):
+    return run_scenario(path, overrides=list(overrides), progress=False, plots=False)
+
+
+@pytest.fixture(scope="module")
+def nominal():
+    """The paper's nominal EHA RTO without wind and misalignment."""
+    return _run(PAPER / "rto_eha.toml", "wind.speed_mps=0", "initial.misalignment_deg=0", "runway.heading_deg=90")
+
+
+def _integral(t, y, t0):
+    m = t >= t0
+    return float(np.trapezoid(y[m], t[m]))
+
+
+def test_energy_balance_from_brake_onset(nominal):
+    """½mv² + ½ΣIω² at brake onset + thrust work = brake heat + tyre slip work + rolling work − aero work."""
+    ts, s = nominal.timeseries, nominal.summary
+    t, t_on = ts["time_s"], s["brake_onset_time_s"]
+    i_on = int(np.searchsorted(t, t_on))
+    m = nominal.scenario.aircraft.mass_kg
+    ke_aircraft = 0.5 * m * ts["ground_speed_mps"][i_on] ** 2
+    thrust_work = _integral(t, (ts["thrust_left_n"] + ts["thrust_right_n"]) * ts["u_body_mps"], t[i_on])
+    aero_work = _integral(t, ts["aero_power_w"], t[i_on])
+    after = nominal.summary["energy_after_onset_j"]
+    ke_wheels = after["wheel_kinetic_at_onset_j"]
+    dissipated = after["brake_heat_j"] + after["tyre_slip_work_j"] + after["rolling_work_j"]
+    supplied = ke_aircraft + ke_wheels + thrust_work + aero_work
+    assert dissipated == pytest.approx(supplied, rel=0.02), (
+        f"KE {ke_aircraft:.4g} + wheels {ke_wheels:.4g} + thrust {thrust_work:.4g} + aero {aero_work:.4g} "
+        f"= {supplied:.4g} J vs brake {after['brake_heat_j']:.4g} + slip {after['tyre_slip_work_j']:.4g} "
+        f"+ rolling {after['rolling_work_j']:.4g} = {dissipated:.4g} J")
+    assert after["brake_heat_j"] > 0.8 * dissipated  # the brakes take most of it
+
+
+def test_calm_symmetric_run_has_no_cross_track(nominal):
+    assert abs(nominal.summary["cross_track_left_main_m"]) < 0.05
+
+
+def test_worn_brake_left_vs_right_mirror():
+    runs = {side: _run(CALM, *DETAILED, *SHORT, f"gear.units.{side}_MAIN.brake=carbon_worn") for side in ("LEFT", "RIGHT")}
+    left, right = (runs[k].summary["cross_track_left_main_m"] for k in ("LEFT", "RIGHT"))
+    assert abs(right) > 0.05, f"a worn brake must deflect the track: {right} m"
+    assert np.sign(left) == -np.sign(right) and abs(left) == pytest.approx(abs(right), rel=0.05), (left, right)
+
+
+def test_halving_steps_changes_stop_distance_below_half_percent():
+    base = _run(CALM, *DETAILED, *SHORT)
+    fine = _run(CALM, *DETAILED, *SHORT, "simulation.rate_hz=400", "gear.substeps=2")
+    a, b = (r.summary["accelerate_stop_distance_m"] for r in (base, fine))
+    assert abs(a - b) / b < 0.005, (a, b)
+
+
+def test_per_wheel_records_and_summary(nominal):
+    ts, s = nominal.timeseries, nominal.summary
+    for wheel in ("left_main_0", "left_main_1", "right_main_0", "right_main_1", "nose_0", "nose_1"):
+        for q in ("omega_radps", "slip", "mu", "fx_n", "fy_n"):
+            assert np.all(np.isfinite(ts[f"{wheel}_{q}"]))
+    assert set(s["brake_energy_j"]) == {"left_main_0", "left_main_1", "right_main_0", "right_main_1"}
+    for name, energy in s["brake_energy_j"].items():
+        assert energy > 1e6
+        assert s["peak_brake_temperature_k"][name] > ts[f"{name}_temperature_k"][0]
+
+
+@pytest.mark.parametrize("model", ["A320", "737", "787-8"])
+def test_shipped_airliners_stop_sensibly(model):
+    r = _run(CALM, "gear.model=detailed", "gear.system=auto", f"aircraft.model={model}", *SHORT)
+    s = r.summary
+    assert s["stopped"], s["end_reason"]
+    assert 1.0 < s["mean_decel_mps2"] < 9.0
+    assert abs(s["cross_track_left_main_m"]) < 0.05
+
+
+class _Station:
+    """A wheel station frozen in a diverged state."""
+
+    def __init__(self, omega, fx=0.0):
+        self.omega, self.fx, self.fy = omega, fx, 0.0
+        self.wheel = type("W", (), {"radius": 0.56})()
+
+
+@pytest.mark.parametrize("omega, fz, message", [
+    (float("nan"), 1e5, r"wheel left_main_0: wheel speed is nan at t = 12.500 s"),
+    (900.0, 1e5, r"wheel left_main_0: wheel speed runaway, 900.0 rad/s > 100.4 rad/s at t = 12.500 s"),
+    (10.0, 1e8, r"wheel left_main_0: normal load 100000000 N > 5.0 × aircraft weight at t = 12.500 s"),
+])
+def test_divergence_guard_names_wheel_quantity_time(omega, fz, message):
+    gear = DetailedGear.__new__(DetailedGear)
+    gear.weight_n = 73_500 * 9.80665
+    unit = UnitSpec(contact="LEFT_MAIN", wheel="a320_main", tyre="lugre")
+    wheel = Wheel("left_main_0", unit, 1, 0.0, _Station(omega))
+    with pytest.raises(SimulationError, match=re.escape(message)):
+        gear._guard(wheel, fz, 30.0, 12.5)
+
+
+def test_nan_parameter_override_is_a_clear_error():
+    with pytest.raises(ComponentError, match="override 'inertia' = nan; expected a finite number"):
+        _run(CALM, *DETAILED, *SHORT, "gear.units.LEFT_MAIN.parameters.wheel.inertia=nan")

@@ -1,0 +1,139 @@
+"""Gear mode jsbsim at the paper's conditions against a hand calculation from the forces, and the
+lateral symmetry of the runner (calm → no cross-track; wind from left / right → mirror results)."""
+from __future__ import annotations
+
+import math
+
+import jsbsim
+import numpy as np
+import pytest
+from lxml import etree
+from scipy.integrate import solve_ivp
+
+from gear_plugin import run_scenario
+from gear_plugin.paths import data_dir
+
+CALM = data_dir("scenarios") / "rto_calm_jsbsim.toml"
+G0 = 9.80665
+
+
+@pytest.fixture(scope="module")
+def calm():
+    return run_scenario(CALM, progress=False, plots=False)
+
+
+def _aircraft():
+    """Geometry, struts and friction of gp_a320 straight from its XML (SI)."""
+    root = etree.parse(str(data_dir("aircraft") / "gp_a320" / "gp_a320.xml")).getroot()
+    gear = {c.get("name"): c for c in root.findall("ground_reactions/contact")}
+    x = {n: float(c.findtext("location/x")) for n, c in gear.items()}
+    k = {n: float(c.findtext("spring_coeff")) for n, c in gear.items()}
+    thrust_z = float(root.findtext("external_reactions/force[@name='thrust_left']/location/z"))
+    cg_z = float(root.findtext("mass_balance/location/z"))
+    return dict(
+        S=122.6, c=4.1935, x_n=x["NOSE"], x_m=x["LEFT_MAIN"], x_cg=float(root.findtext("mass_balance/location/x")),
+        x_ac=float(root.findtext("metrics/location[@name='AERORP']/x")),
+        k_n=k["NOSE"], k_m=2 * k["LEFT_MAIN"],
+        h_cg=3.30,  # CG height above the runway at static, docs/aircraft.md
+        d_thrust=cg_z - thrust_z,
+        mu_s=float(gear["LEFT_MAIN"].findtext("static_friction")),
+        mu_r=float(gear["LEFT_MAIN"].findtext("rolling_friction")),
+    )
+
+
+def _aero():
+    """The aerodynamic derivatives and the ground-effect factors at the static attitude, from the XML."""
+    fdm = jsbsim.FGFDMExec(None)
+    fdm.set_debug_level(0)
+    fdm.load_model_with_paths("gp_a320", str(data_dir("aircraft")), str(data_dir("aircraft")), str(data_dir("systems")))
+    for k, v in {"ic/terrain-elevation-ft": 656.17, "ic/h-agl-ft": 10.827, "ic/vg-kts": 0.0}.items():
+        fdm[k] = v
+    fdm.run_ic()
+    names = ("coeff/CD0", "coeff/CDi-k", "coeff/CL0", "coeff/CLalpha", "coeff/Cm0", "coeff/Cmalpha",
+             "ge/k-lift", "ge/phi-drag")
+    return {n.split("/")[1]: fdm[f"aero/{n}"] for n in names}
+
+
+def hand_rto(m, t_cut, tau, thrust, f_drop, v_stop):
+    """Quasi-static point-mass RTO: m dv/dt = T(t) − D − F_ground, with JSBSim's brake law on the mains
+    at full demand (μ = μ_static), rolling friction elsewhere. Normal loads from the pitching-moment
+    balance (braking force at the ground h below the CG, thrust d_T below it, lift at the aerodynamic
+    reference point, Cm0 + Cmα·α), pitch attitude α = θ from the strut deflections N/k."""
+    a, c = _aircraft(), _aero()
+    rho = 1.225 * (1 - 2.25577e-5 * 200.0) ** 4.2559  # ISA at 200 m
+    W = m * G0
+    l, arm_n, arm_m = a["x_m"] - a["x_n"], a["x_m"] - a["x_cg"], a["x_cg"] - a["x_n"]
+    n_n0, n_m0 = W * arm_n / l, W * arm_m / l
+    t_on = t_cut + tau * math.log(1 / (1 - f_drop))
+
+    def forces(t, v):
+        q = 0.5 * rho * v * v * a["S"]
+        T = 2 * thrust * (1.0 if t < t_cut else math.exp(-(t - t_cut) / tau))
+        mu_m = a["mu_s"] if t >= t_on else a["mu_r"]
+        alpha = 0.0
+        for _ in range(30):  # fixed point: attitude -> lift -> loads -> attitude
+            cl = c["k-lift"] * (c["CL0"] + c["CLalpha"] * alpha)
+            L, n = q * cl, W - q * cl
+            moment = q * a["c"] * (c["Cm0"] + c["Cmalpha"] * alpha) + L * (a["x_cg"] - a["x_ac"])  # nose-up +
+            # N_n·(x_cg − x_n) − N_m·(x_m − x_cg) ... solved with F = μ_m N_m + μ_r N_n:
+            # N_n = (n·arm_n + F·h − T·d_T − moment)/l
+            base = (n * arm_n - T * a["d_thrust"] - moment) / l
+            # F = μ_m (n − N_n) + μ_r N_n,  N_n = base + F h / l
+            F = (mu_m * (n - base) + a["mu_r"] * base) / (1 + (mu_m - a["mu_r"]) * a["h_cg"] / l)
+            n_n = base + F * a["h_cg"] / l
+            n_m = n - n_n
+            alpha_new = ((n_m - n_m0) / a["k_m"] - (n_n - n_n0) / a["k_n"]) / l
+            if abs(alpha_new - alpha) < 1e-9:
+                break
+            alpha = alpha_new
+        cd = c["CD0"] + c["CDi-k"] * c["phi-drag"] * cl * cl
+        return T - q * cd - F
+
+    def rhs(t, y):
+        return [y[1], forces(t, y[1]) / m]
+
+    stop = lambda t, y: y[1] - v_stop  # noqa: E731
+    stop.terminal, stop.direction = True, -1
+    sol = solve_ivp(rhs, (0, 200), [0.0, 0.0], events=stop, max_step=0.05, rtol=1e-8, dense_output=True)
+    x_cut, v_cut = sol.sol(t_cut)
+    x_on = sol.sol(t_on)[0]
+    return dict(v_cut=v_cut, x_cut=x_cut, asd=sol.y[0, -1], braking=sol.y[0, -1] - x_on, t_stop=sol.t[-1])
+
+
+def test_jsbsim_mode_matches_hand_calculation(calm):
+    sc, s = calm.scenario, calm.summary
+    hand = hand_rto(sc.aircraft.mass_kg, sc.engines.cut_times_s[0], sc.engines.spool_down_tau_s,
+                    sc.engines.thrust_max_n, sc.autobrake.thrust_drop_fraction, sc.simulation.stop_speed_mps)
+    ts = calm.timeseries
+    x_cut = float(np.interp(sc.engines.cut_times_s[0], ts["time_s"], ts["along_cg_m"]))
+    assert s["v_at_cut_mps"][0] == pytest.approx(hand["v_cut"], rel=0.01)
+    assert x_cut == pytest.approx(hand["x_cut"], rel=0.01)
+    assert s["braking_distance_m"] == pytest.approx(hand["braking"], rel=0.04)
+    assert s["accelerate_stop_distance_m"] == pytest.approx(hand["asd"], rel=0.02)
+    assert s["stop_time_s"] == pytest.approx(hand["t_stop"], rel=0.02)
+
+
+def test_summary_figures_recomputed_from_timeseries(calm):
+    s, ts = calm.summary, calm.timeseries
+    assert s["stopped"] and s["end_reason"] == "stopped"
+    assert ts["ground_speed_mps"][-1] < calm.scenario.simulation.stop_speed_mps
+    assert s["far_asd_m"] == pytest.approx(s["accelerate_stop_distance_m"] + 2.0 * s["v1_mps"])
+    t_on = s["brake_onset_time_s"]
+    v_on = float(np.interp(t_on, ts["time_s"], ts["ground_speed_mps"]))
+    assert s["mean_decel_mps2"] == pytest.approx(v_on / (s["stop_time_s"] - t_on), rel=0.01)
+
+
+def test_calm_run_has_no_cross_track(calm):
+    assert abs(calm.summary["cross_track_left_main_m"]) < 0.05
+    assert abs(calm.summary["cross_track_cg_m"]) < 0.05
+
+
+def test_wind_from_left_and_right_mirror():
+    runs = [run_scenario(CALM, overrides=["wind.speed_mps=5", f"wind.from_deg={d}"], progress=False, plots=False)
+            for d in (150.0, 30.0)]  # runway heading 90°: from 60° right and 60° left of the nose
+    right, left = (r.summary for r in runs)
+    assert abs(right["cross_track_left_main_m"]) > 1.0  # the wind does act
+    assert right["cross_track_cg_m"] == pytest.approx(-left["cross_track_cg_m"], rel=1e-3)
+    assert right["max_abs_lateral_accel_cg_mps2"] == pytest.approx(left["max_abs_lateral_accel_cg_mps2"], rel=1e-3)
+    # 2e-4: the Eötvös effect of Earth rotation on the eastward / westward drift (vertical Coriolis)
+    assert right["accelerate_stop_distance_m"] == pytest.approx(left["accelerate_stop_distance_m"], rel=1e-3)
