@@ -1,0 +1,391 @@
+"""Tyre models (kind ``tyre``): brush / elastic string, LuGre, Pacejka Magic Formula.
+
+Axes and signs (wheel axes, SI units)
+-------------------------------------
+x along the wheel heading (forward +), y to the right, z down (aircraft body-axis orientation).
+
+* ``fz``  normal load on the tyre, N (negative inputs are treated as 0: the tyre is off the ground).
+* ``vx``, ``vy``  velocity of the wheel centre / contact point over the ground in wheel axes, m/s.
+* ``omega``  wheel spin, rad/s, positive when rolling forward; ``radius`` effective rolling radius R, m.
+* ``fx``, ``fy``  ground force on the tyre, i.e. the force ON THE AIRCRAFT, N. Braking while moving
+  forward gives ``fx < 0``; a contact point moving to the right (``vy > 0``) gives ``fy < 0``.
+* ``mz``  moment about z (down) on the aircraft, N·m; the self-aligning moment is ``mz = -t·fy``
+  (t pneumatic trail), which turns the wheel towards its velocity vector.
+* slip ratio, the same for every model:  λ = (ωR − vx) / max(|vx|, v_min)   (λ < 0 braking,
+  λ = −1 locked wheel);  slip angle  α = atan2(vy, max(|vx|, v_min))  rad.
+  Slip velocity  v_sx = ωR − vx  (m/s). ``v_min`` is a parameter of every model; in the dynamic models
+  (brush, LuGre) it only regularises the *reported* slip and slip angle, never the dynamics.
+
+Runway surface: every model has ``mu_scale`` (dry = 1) which multiplies all friction coefficients;
+stiffnesses (slip stiffness, bristle stiffness, relaxation lengths) are tyre properties and are not
+scaled. The wet variants use a constant ``mu_scale`` (see the variant files and docs/tyres_wheel.md).
+"""
+from __future__ import annotations
+
+import math
+from typing import ClassVar, Mapping, Protocol, Sequence, runtime_checkable
+
+import numpy as np
+
+from gear_plugin.components.base import Component, ComponentError, register
+
+TyreOutput = tuple[float, float, float, float, float]
+
+_INPUTS = {"fz": "N", "vx": "m/s", "vy": "m/s", "omega": "rad/s", "radius": "m"}
+_OUTPUTS = {"fx": "N", "fy": "N", "mz": "N*m", "slip": "1", "slip_angle": "rad"}
+_COMMON = {"mu_scale": "1", "v_min": "m/s"}
+
+
+@runtime_checkable
+class Tyre(Protocol):
+    """Interface of every tyre model.
+
+    A tyre is the ODE  dx/dt = derivative(x, u)  with outputs  evaluate(x, u), u = (fz, vx, vy, ω, R).
+    The integrator (``WheelStation``) owns the state (any sequence of floats: an array or a list);
+    the tyre object itself holds no state between calls.
+
+    n_states        number of internal states (0 for static models)
+    initial_state() state at rest, undeflected: ``np.zeros(n_states)``
+    evaluate(state, fz, vx, vy, omega, radius) -> (fx N, fy N, mz N·m, slip -, slip_angle rad)
+    derivative(state, fz, vx, vy, omega, radius) -> d(state)/dt, array of length n_states
+    friction_bound(fz, vx, vy, omega, radius) -> N, an upper bound of |fx| and of |fy| for any state
+    """
+
+    n_states: int
+
+    def initial_state(self) -> np.ndarray: ...
+
+    def evaluate(self, state: Sequence[float], fz: float, vx: float, vy: float, omega: float,
+                 radius: float) -> TyreOutput: ...
+
+    def derivative(self, state: Sequence[float], fz: float, vx: float, vy: float, omega: float,
+                   radius: float) -> np.ndarray: ...
+
+    def friction_bound(self, fz: float, vx: float, vy: float, omega: float, radius: float) -> float: ...
+
+
+def slip_ratio(vx: float, omega: float, radius: float, v_min: float) -> float:
+    """λ = (ωR − vx) / max(|vx|, v_min), dimensionless; negative when braking."""
+    return (omega * radius - vx) / max(abs(vx), v_min)
+
+
+def slip_angle(vx: float, vy: float, v_min: float) -> float:
+    """α = atan2(vy, max(|vx|, v_min)), rad; positive when the contact point moves to the right."""
+    return math.atan2(vy, max(abs(vx), v_min))
+
+
+def _limit(fx: float, fy: float, f_max: float) -> tuple[float, float]:
+    """Scale (fx, fy) down to magnitude ``f_max`` if it is larger (friction circle)."""
+    f = math.hypot(fx, fy)
+    if f <= f_max or f == 0.0:
+        return fx, fy
+    k = f_max / f
+    return fx * k, fy * k
+
+
+def _low_speed_fade(speed: float, fade_speed: float) -> float:
+    """½(1 + cos(π V/V_low)) for V < V_low, else 0 (Pacejka's low-speed damping weight), -."""
+    if speed >= fade_speed:
+        return 0.0
+    return 0.5 * (1.0 + math.cos(math.pi * speed / fade_speed))
+
+
+def _trail(alpha: float, t0: float, decay: float) -> float:
+    """Pneumatic trail t = t0·cos(atan(B_t·α)) = t0/sqrt(1 + (B_t α)²), m (MF with C_t = 1, E_t = 0)."""
+    return t0 / math.sqrt(1.0 + (decay * alpha) ** 2)
+
+
+class _TyreBase(Component):
+    """Shared parameter checks and the at-rest state."""
+
+    n_states: ClassVar[int] = 0
+    INPUTS: ClassVar[Mapping[str, str]] = _INPUTS
+    OUTPUTS: ClassVar[Mapping[str, str]] = _OUTPUTS
+    POSITIVE: ClassVar[tuple[str, ...]] = ()
+
+    def __init__(self, parameters: Mapping[str, float]):
+        super().__init__(parameters)
+        for name in self.POSITIVE + tuple(_COMMON):
+            if not self.p[name] > 0.0:
+                raise ComponentError(
+                    f"tyre model '{self.model}': parameter '{name}' = {self.p[name]!r}; must be > 0"
+                )
+
+    def initial_state(self) -> np.ndarray:
+        return np.zeros(self.n_states)
+
+
+@register("tyre", "brush")
+class BrushTyre(_TyreBase):
+    """Brush tyre (parabolic pressure) with first-order elastic-string transient slip.
+
+    States: λ' (longitudinal transient slip) and β' (lateral transient slip ≈ tan α'), both -:
+        σ_x dλ'/dt = v_sx − r_x·λ',   r_x = max(|vx|, |v_sx|)      (v_sx = ωR − vx)
+        σ_y dβ'/dt = vy   − r_y·β',   r_y = max(|vx|, |vy|)
+    For |λ| ≤ 1 this is the classic σ dλ'/dt + |vx| λ' = v_sx (steady state λ' = λ, time constant
+    σ/|vx|); beyond |λ| = 1 (or α = 45°) the patch is fully sliding and λ' is held at ±1, so nothing
+    divides by vx and the state stays bounded at standstill (there the tyre is a spring of stiffness
+    C_λ·fz/σ_x).
+
+    Steady force law (brush theory with practical slip, combined isotropic form):
+        μ = mu_scale·(μ_k + (μ_s − μ_k)·exp(−v_sl/v_st)),  v_sl = |(v_sx, vy)|   (sliding speed)
+        s_x = c_λ λ'/(3μ),  s_y = −c_α β'/(3μ),  s = |(s_x, s_y)|
+        F = μ fz (3 − 3s + s²)(s_x, s_y)          s < 1   (= μ fz [1 − (1 − s)³]·ŝ)
+        F = μ fz (s_x, s_y)/s                       s ≥ 1   (full sliding)
+        mz = −a μ fz s_y (1 − s)³                   (trail a/3 at small slip, 0 at full sliding)
+    so dF_x/dλ = c_λ·fz at λ = 0 (c_λ = C_λ/fz, ``slip_stiffness``), dF_y/dtanα = −c_α·fz.
+    Low-speed damping (Kelvin–Voigt on the deflections u = σλ', σβ'), weight w(|vx|) = ½(1+cos(π|vx|/V_low)):
+        F += w·d·fz·(σ_x dλ'/dt, −σ_y dβ'/dt);  |F| is then limited to mu_scale·μ_s·fz.
+    """
+
+    n_states = 2
+    PARAMETERS = {
+        "slip_stiffness": "1",
+        "cornering_stiffness": "1/rad",
+        "mu_static": "1",
+        "mu_sliding": "1",
+        "stribeck_velocity": "m/s",
+        "relaxation_length_x": "m",
+        "relaxation_length_y": "m",
+        "contact_half_length": "m",
+        "low_speed_damping": "s/m",
+        "damping_speed": "m/s",
+        **_COMMON,
+    }
+    POSITIVE = ("slip_stiffness", "cornering_stiffness", "mu_static", "mu_sliding", "stribeck_velocity",
+                "relaxation_length_x", "relaxation_length_y", "contact_half_length", "damping_speed")
+
+    def derivative(self, state, fz, vx, vy, omega, radius) -> np.ndarray:
+        lx, by = float(state[0]), float(state[1])
+        return np.array(self._rates(lx, by, vx, vy, omega * radius - vx))
+
+    def _rates(self, lx: float, by: float, vx: float, vy: float, vsx: float) -> tuple[float, float]:
+        """(dλ'/dt, dβ'/dt), 1/s."""
+        avx = abs(vx)
+        dl = (vsx - max(avx, abs(vsx)) * lx) / self.p["relaxation_length_x"]
+        db = (vy - max(avx, abs(vy)) * by) / self.p["relaxation_length_y"]
+        return dl, db
+
+    def evaluate(self, state, fz, vx, vy, omega, radius) -> TyreOutput:
+        p = self.p
+        fz = max(fz, 0.0)
+        lx, by = float(state[0]), float(state[1])
+        vsx = omega * radius - vx
+        mu = p["mu_scale"] * (p["mu_sliding"] + (p["mu_static"] - p["mu_sliding"])
+                              * math.exp(-math.hypot(vsx, vy) / p["stribeck_velocity"]))
+        sx = p["slip_stiffness"] * lx / (3.0 * mu)
+        sy = -p["cornering_stiffness"] * by / (3.0 * mu)
+        s = math.hypot(sx, sy)
+        if s < 1.0:
+            k = mu * fz * (3.0 - 3.0 * s + s * s)
+            mz = -p["contact_half_length"] * mu * fz * sy * (1.0 - s) ** 3
+        else:
+            k = mu * fz / s
+            mz = 0.0
+        fx, fy = k * sx, k * sy
+        w = _low_speed_fade(abs(vx), p["damping_speed"])
+        if w > 0.0 and p["low_speed_damping"] > 0.0:
+            dl, db = self._rates(lx, by, vx, vy, vsx)
+            c = w * p["low_speed_damping"] * fz
+            fx += c * p["relaxation_length_x"] * dl
+            fy -= c * p["relaxation_length_y"] * db
+        fx, fy = _limit(fx, fy, self.friction_bound(fz, vx, vy, omega, radius))
+        v_min = p["v_min"]
+        return fx, fy, mz, slip_ratio(vx, omega, radius, v_min), slip_angle(vx, vy, v_min)
+
+    def friction_bound(self, fz, vx, vy, omega, radius) -> float:
+        """mu_scale·μ_s·fz, N (static friction: the tread cannot transmit more)."""
+        return self.p["mu_scale"] * self.p["mu_static"] * max(fz, 0.0)
+
+
+class _LuGreBase(_TyreBase):
+    """LuGre tyre friction (Canudas de Wit et al.), two bristle states z = (z_x, z_y) in m.
+
+    Relative velocity of the tread over the ground v_r = (ωR − vx, −vy), |v_r| its magnitude.
+        g(v_r)   = mu_scale·(μ_c + (μ_s − μ_c)·exp(−(|v_r|/v_s)^α))               -
+        dz_i/dt  = v_r,i − (σ0_i |v_r| / g + κ_L |ωR|)·z_i                       m/s
+        F_i      = fz·(σ0_i z_i + σ1(vx)·dz_i/dt + σ2 v_r,i)                       N
+    κ_L = κ/L for the average-lumped form (contact length L, load-distribution factor κ); κ_L = 0 for
+    the lumped (point-contact) form. Combined slip: one |v_r| and one g for both directions (isotropic
+    friction), so at steady state with κ_L = 0 the force lies along v_r on the friction circle g·fz.
+    Steady state (closed form, used by the tests):
+        z_i = v_r,i / (σ0_i |v_r| / g + κ_L |ωR|),   F_i = fz·(σ0_i z_i + σ2 v_r,i).
+    Bristle damping σ1(vx) = σ1·w(|vx|), w = ½(1 + cos(π|vx|/V_d)) below V_d, 0 above: it damps the
+    stuck tyre at standstill and is off at speed, where σ1 against the κ_L|ωR| relaxation would
+    cancel the bristle stiffness (the velocity-dependent σ1 idea of Olsson et al. 1998).
+    The force vector is limited to (mu_scale·μ_s + σ2|v_r|)·fz. mz = −t(α)·fy, t = t0/sqrt(1 + (B_t α)²).
+    """
+
+    n_states = 2
+    _LUGRE = {
+        "sigma0_x": "1/m",
+        "sigma0_y": "1/m",
+        "sigma1": "s/m",
+        "sigma2": "s/m",
+        "mu_coulomb": "1",
+        "mu_static": "1",
+        "stribeck_velocity": "m/s",
+        "stribeck_exponent": "1",
+        "damping_speed": "m/s",
+        "pneumatic_trail": "m",
+        "trail_decay": "1/rad",
+        **_COMMON,
+    }
+    POSITIVE = ("sigma0_x", "sigma0_y", "mu_coulomb", "mu_static", "stribeck_velocity",
+                "stribeck_exponent", "damping_speed")
+
+    def _kappa_l(self) -> float:
+        raise NotImplementedError
+
+    def g(self, vr: float) -> float:
+        """Stribeck curve g(|v_r|), dimensionless (already times mu_scale)."""
+        p = self.p
+        return p["mu_scale"] * (p["mu_coulomb"] + (p["mu_static"] - p["mu_coulomb"])
+                                * math.exp(-(abs(vr) / p["stribeck_velocity"]) ** p["stribeck_exponent"]))
+
+    def _rates(self, zx: float, zy: float, vrx: float, vry: float, wr: float) -> tuple[float, float]:
+        vr = math.hypot(vrx, vry)
+        a = vr / self.g(vr)
+        k = self._kappa_l() * abs(wr)
+        return (vrx - (self.p["sigma0_x"] * a + k) * zx, vry - (self.p["sigma0_y"] * a + k) * zy)
+
+    def derivative(self, state, fz, vx, vy, omega, radius) -> np.ndarray:
+        wr = omega * radius
+        return np.array(self._rates(float(state[0]), float(state[1]), wr - vx, -vy, wr))
+
+    def evaluate(self, state, fz, vx, vy, omega, radius) -> TyreOutput:
+        p = self.p
+        fz = max(fz, 0.0)
+        zx, zy = float(state[0]), float(state[1])
+        wr = omega * radius
+        vrx, vry = wr - vx, -vy
+        fx = p["sigma0_x"] * zx + p["sigma2"] * vrx
+        fy = p["sigma0_y"] * zy + p["sigma2"] * vry
+        s1 = p["sigma1"] * _low_speed_fade(abs(vx), p["damping_speed"])
+        if s1 > 0.0:
+            dzx, dzy = self._rates(zx, zy, vrx, vry, wr)
+            fx += s1 * dzx
+            fy += s1 * dzy
+        fx, fy = _limit(fx * fz, fy * fz, self.friction_bound(fz, vx, vy, omega, radius))
+        alpha = slip_angle(vx, vy, p["v_min"])
+        mz = -_trail(alpha, p["pneumatic_trail"], p["trail_decay"]) * fy
+        return fx, fy, mz, slip_ratio(vx, omega, radius, p["v_min"]), alpha
+
+    def friction_bound(self, fz, vx, vy, omega, radius) -> float:
+        """(mu_scale·μ_s + σ2·|v_r|)·fz, N: the largest g plus the viscous term."""
+        vr = math.hypot(omega * radius - vx, vy)
+        return (self.p["mu_scale"] * self.p["mu_static"] + self.p["sigma2"] * vr) * max(fz, 0.0)
+
+    def steady_state(self, vx: float, vy: float, omega: float, radius: float) -> tuple[float, float]:
+        """Closed-form steady bristle state (z_x, z_y), m (see the class docstring)."""
+        wr = omega * radius
+        vrx, vry = wr - vx, -vy
+        vr = math.hypot(vrx, vry)
+        a = vr / self.g(vr)
+        k = self._kappa_l() * abs(wr)
+        dx, dy = self.p["sigma0_x"] * a + k, self.p["sigma0_y"] * a + k
+        return (vrx / dx if dx > 0 else 0.0, vry / dy if dy > 0 else 0.0)
+
+
+@register("tyre", "lugre")
+class LuGreTyre(_LuGreBase):
+    """Average-lumped LuGre tyre: κ_L = κ/L (see :class:`_LuGreBase`)."""
+
+    PARAMETERS = {**_LuGreBase._LUGRE, "contact_length": "m", "kappa": "1"}
+    POSITIVE = _LuGreBase.POSITIVE + ("contact_length", "kappa")
+
+    def _kappa_l(self) -> float:
+        return self.p["kappa"] / self.p["contact_length"]
+
+
+@register("tyre", "lugre_lumped")
+class LuGreLumpedTyre(_LuGreBase):
+    """Lumped (point-contact) LuGre: κ_L = 0. Its steady μ(λ) peaks at vanishing slip (a friction
+    law in slip velocity, without a tyre's slip stiffness): kept for comparison with the literature."""
+
+    PARAMETERS = dict(_LuGreBase._LUGRE)
+
+    def _kappa_l(self) -> float:
+        return 0.0
+
+
+def magic_formula(x: float, b: float, c: float, d: float, e: float) -> float:
+    """Pacejka's Magic Formula y = D sin(C atan(Bx − E(Bx − atan Bx)))."""
+    bx = b * x
+    return d * math.sin(c * math.atan(bx - e * (bx - math.atan(bx))))
+
+
+@register("tyre", "pacejka")
+class PacejkaTyre(_TyreBase):
+    """Magic Formula tyre, static (no states), combined slip by Pacejka's cosine weighting.
+
+        λ = (ωR − vx)/max(|vx|, v_min),  α = atan2(vy, max(|vx|, v_min))
+        F_x0 = fz·MF(λ; B_x, C_x, D_x, E_x),  D_x = mu_scale·μ_x,  B_x = K_x/(C_x D_x)
+        F_y0 = −fz·MF(α; B_y, C_y, D_y, E_y), D_y = mu_scale·μ_y,  B_y = K_y/(C_y D_y)
+        F_x = G_xα·F_x0,  G_xα = cos(C_xα atan(B_xα α));   F_y = G_yκ·F_y0,  G_yκ = cos(C_yκ atan(B_yκ λ))
+        mz = −t(α)·F_y,  t = t0/sqrt(1 + (B_t α)²)
+    K_x = ``slip_stiffness`` (dF_x/dλ per unit load at λ = 0) and K_y = ``cornering_stiffness`` stay
+    fixed when mu_scale changes (B grows on a wet runway, the peak moves to smaller slip).
+    The peak of F_x0 is at B_x λ − E_x(B_x λ − atan B_x λ) = tan(π/(2C_x)); C_xα, C_yκ ≤ 1 keep G ≥ 0.
+    Below |vx| = v_min the slip is λ = (ωR − vx)/v_min: a viscous-like law, zero force at rest.
+    """
+
+    n_states = 0
+    PARAMETERS = {
+        "mu_x": "1",
+        "slip_stiffness": "1",
+        "shape_x": "1",
+        "curvature_x": "1",
+        "mu_y": "1",
+        "cornering_stiffness": "1/rad",
+        "shape_y": "1",
+        "curvature_y": "1",
+        "combined_b_x": "1/rad",
+        "combined_c_x": "1",
+        "combined_b_y": "1",
+        "combined_c_y": "1",
+        "pneumatic_trail": "m",
+        "trail_decay": "1/rad",
+        **_COMMON,
+    }
+    POSITIVE = ("mu_x", "slip_stiffness", "shape_x", "mu_y", "cornering_stiffness", "shape_y")
+
+    def __init__(self, parameters: Mapping[str, float]):
+        super().__init__(parameters)
+        for name in ("curvature_x", "curvature_y"):
+            if not self.p[name] < 1.0:
+                raise ComponentError(f"tyre model 'pacejka': parameter '{name}' = {self.p[name]!r}; must be < 1")
+        for name in ("combined_c_x", "combined_c_y"):
+            if not 0.0 <= self.p[name] <= 1.0:
+                raise ComponentError(f"tyre model 'pacejka': parameter '{name}' = {self.p[name]!r}; must be in [0, 1]")
+
+    def coefficients_x(self) -> tuple[float, float, float, float]:
+        """(B_x, C_x, D_x, E_x) of the pure longitudinal curve, per unit load."""
+        p = self.p
+        d = p["mu_scale"] * p["mu_x"]
+        return p["slip_stiffness"] / (p["shape_x"] * d), p["shape_x"], d, p["curvature_x"]
+
+    def coefficients_y(self) -> tuple[float, float, float, float]:
+        """(B_y, C_y, D_y, E_y) of the pure lateral curve (argument α in rad), per unit load."""
+        p = self.p
+        d = p["mu_scale"] * p["mu_y"]
+        return p["cornering_stiffness"] / (p["shape_y"] * d), p["shape_y"], d, p["curvature_y"]
+
+    def derivative(self, state, fz, vx, vy, omega, radius) -> np.ndarray:
+        return np.zeros(0)
+
+    def evaluate(self, state, fz, vx, vy, omega, radius) -> TyreOutput:
+        p = self.p
+        fz = max(fz, 0.0)
+        lam = slip_ratio(vx, omega, radius, p["v_min"])
+        alpha = slip_angle(vx, vy, p["v_min"])
+        gx = math.cos(p["combined_c_x"] * math.atan(p["combined_b_x"] * alpha))
+        gy = math.cos(p["combined_c_y"] * math.atan(p["combined_b_y"] * lam))
+        fx = gx * fz * magic_formula(lam, *self.coefficients_x())
+        fy = -gy * fz * magic_formula(alpha, *self.coefficients_y())
+        mz = -_trail(alpha, p["pneumatic_trail"], p["trail_decay"]) * fy
+        return fx, fy, mz, lam, alpha
+
+    def friction_bound(self, fz, vx, vy, omega, radius) -> float:
+        """mu_scale·max(μ_x, μ_y)·fz, N (|sin| ≤ 1, 0 ≤ G ≤ 1; each component separately)."""
+        return self.p["mu_scale"] * max(self.p["mu_x"], self.p["mu_y"]) * max(fz, 0.0)

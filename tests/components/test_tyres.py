@@ -1,0 +1,286 @@
+"""Tyre models: steady states against closed forms, stiffnesses, transients, bounds."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given, settings, strategies as st
+
+from gear_plugin.components import ComponentError, build, load_variant
+from gear_plugin.components.base import model_class
+from gear_plugin.components.tyres import Tyre
+
+R = 0.56
+FZ = 180e3
+TYRE_VARIANTS = ["brush_dry", "brush_wet", "lugre_dry", "lugre_wet", "lugre_lumped_dry", "pacejka_dry", "pacejka_wet"]
+DRY_TYRES = ["brush_dry", "lugre_dry", "pacejka_dry"]
+
+
+def omega_for(slip: float, vx: float) -> float:
+    """ω giving slip λ = (ωR − vx)/vx."""
+    return vx * (1.0 + slip) / R
+
+
+def settle(tyre, fz, vx, vy, omega, t_end=None, state=None):
+    """Integrate the tyre states with ω held (forward Euler at 0.2 of the fastest rate, 400 steps).
+
+    Forward Euler's fixed point is the ODE's steady state, so convergence, not accuracy, matters."""
+    x = np.array(tyre.initial_state() if state is None else state, dtype=float)
+    if tyre.n_states == 0:
+        return x
+    d0 = tyre.derivative(x, fz, vx, vy, omega, R)
+    eps = 1e-7
+    rates = []
+    for j in range(tyre.n_states):
+        xp = x.copy()
+        xp[j] += eps
+        rates.append(abs((tyre.derivative(xp, fz, vx, vy, omega, R)[j] - d0[j]) / eps))
+    if max(rates) == 0.0:  # nothing moves (e.g. LuGre with v_r = 0 and ωR = 0)
+        return x
+    h = 0.2 / max(rates)
+    for _ in range(400 if t_end is None else int(t_end / h)):
+        x = x + h * tyre.derivative(x, fz, vx, vy, omega, R)
+    return x
+
+
+@pytest.mark.parametrize("variant", TYRE_VARIANTS)
+def test_variants_load_and_follow_the_protocol(variant):
+    v = load_variant("tyre", variant)
+    assert all(p.source for p in v.parameters.values())
+    tyre = build("tyre", variant)
+    assert isinstance(tyre, Tyre)
+    assert tyre.initial_state().shape == (tyre.n_states,)
+    assert tyre.derivative(tyre.initial_state(), FZ, 10.0, 0.0, 10.0 / R, R).shape == (tyre.n_states,)
+    assert set(tyre.OUTPUTS) == {"fx", "fy", "mz", "slip", "slip_angle"}
+
+
+def test_bad_parameter_is_a_clear_error():
+    values = load_variant("tyre", "lugre_dry").values()
+    values["mu_scale"] = 0.0
+    with pytest.raises(ComponentError, match="mu_scale"):
+        model_class("tyre", "lugre")(values)
+    values = load_variant("tyre", "pacejka_dry").values()
+    values["curvature_x"] = 1.2
+    with pytest.raises(ComponentError, match="curvature_x"):
+        model_class("tyre", "pacejka")(values)
+
+
+# --- LuGre: steady state vs the closed form --------------------------------------------------------
+
+def lugre_closed_form_mu(p: dict, slip: float, vx: float, average_lumped: bool) -> float:
+    """μ = σ0 z_ss + σ2 v_r with z_ss = v_r/(σ0|v_r|/g + κ/L·|ωR|), g = μ_c + (μ_s − μ_c)exp(−|v_r/v_s|^α)."""
+    vr = slip * vx
+    g = p["mu_scale"] * (p["mu_coulomb"] + (p["mu_static"] - p["mu_coulomb"])
+                         * math.exp(-abs(vr / p["stribeck_velocity"]) ** p["stribeck_exponent"]))
+    kl = p["kappa"] / p["contact_length"] if average_lumped else 0.0
+    z = vr / (p["sigma0_x"] * abs(vr) / g + kl * abs(vx * (1.0 + slip)))
+    return p["sigma0_x"] * z + p["sigma2"] * vr
+
+
+@pytest.mark.parametrize("variant,avg", [("lugre_dry", True), ("lugre_wet", True), ("lugre_lumped_dry", False)])
+@pytest.mark.parametrize("vx", [5.0, 30.0, 70.0])
+@pytest.mark.parametrize("slip", [-0.01, -0.05, -0.1, -0.2, -0.5, -1.0, 0.05])
+def test_lugre_steady_state_matches_closed_form(variant, avg, vx, slip):
+    tyre = build("tyre", variant)
+    w = omega_for(slip, vx)
+    x = settle(tyre, FZ, vx, 0.0, w)
+    fx = tyre.evaluate(x, FZ, vx, 0.0, w, R)[0]
+    assert fx / FZ == pytest.approx(lugre_closed_form_mu(tyre.p, slip, vx, avg), rel=1e-6, abs=1e-9)
+
+
+def test_lugre_lateral_steady_state_small_angle_stiffness():
+    """Free rolling, small α: F_y/fz = −σ0_y·tanα / (κ/L) (closed form of the average-lumped state)."""
+    tyre = build("tyre", "lugre_dry")
+    p = tyre.p
+    vx, vy = 50.0, 0.005
+    x = settle(tyre, FZ, vx, vy, vx / R)
+    fy = tyre.evaluate(x, FZ, vx, vy, vx / R, R)[1]
+    expected = -p["sigma0_y"] * (vy / vx) / (p["kappa"] / p["contact_length"])
+    assert fy / FZ == pytest.approx(expected, rel=2e-3)
+
+
+# --- brush: slip stiffness and relaxation -------------------------------------------------------------
+
+@pytest.mark.parametrize("variant", ["brush_dry", "brush_wet"])
+@pytest.mark.parametrize("vx", [3.0, 30.0, 90.0])
+def test_brush_small_slip_stiffness_is_c_lambda(variant, vx):
+    tyre = build("tyre", variant)
+    lam = 1e-4
+    fxs = []
+    for s in (-lam, lam):
+        w = omega_for(s, vx)
+        fxs.append(tyre.evaluate(settle(tyre, FZ, vx, 0.0, w), FZ, vx, 0.0, w, R)[0])
+    slope = (fxs[1] - fxs[0]) / (2 * lam)
+    # closed form: F = μ fz (3 s − 3 s² + s³), s = c_λ λ/(3μ)  ->  dF/dλ(0) = c_λ·fz
+    assert slope == pytest.approx(tyre.p["slip_stiffness"] * FZ, rel=2e-3)
+
+
+def test_brush_small_angle_cornering_stiffness():
+    tyre = build("tyre", "brush_dry")
+    vx, vy = 40.0, 0.004
+    x = settle(tyre, FZ, vx, vy, vx / R)
+    fy = tyre.evaluate(x, FZ, vx, vy, vx / R, R)[1]
+    assert fy == pytest.approx(-tyre.p["cornering_stiffness"] * FZ * vy / vx, rel=2e-3)
+
+
+@pytest.mark.parametrize("vx", [5.0, 20.0, 70.0])
+@pytest.mark.parametrize("direction", ["x", "y"])
+def test_brush_step_response_time_constant_is_sigma_over_v(vx, direction):
+    """Linearised: σ dλ'/dt + |vx| λ' = v_sx  ->  first order with τ = σ/|vx|; the force follows λ'.
+    Step to a small slip, integrate with small steps, time to 63.2 % of the final force."""
+    tyre = build("tyre", "brush_dry")
+    if direction == "x":
+        w, vy, sigma, k = omega_for(-1e-4, vx), 0.0, tyre.p["relaxation_length_x"], 0
+    else:
+        w, vy, sigma, k = vx / R, 1e-4 * vx, tyre.p["relaxation_length_y"], 1
+    tau = sigma / vx
+    h = tau / 2000
+    x = tyre.initial_state()
+    final = tyre.evaluate(settle(tyre, FZ, vx, vy, w), FZ, vx, vy, w, R)[k]
+    t = 0.0
+    while abs(tyre.evaluate(x, FZ, vx, vy, w, R)[k]) < (1 - math.exp(-1)) * abs(final):
+        k1 = tyre.derivative(x, FZ, vx, vy, w, R)
+        k2 = tyre.derivative(x + h * k1, FZ, vx, vy, w, R)
+        x, t = x + 0.5 * h * (k1 + k2), t + h
+    assert t == pytest.approx(tau, rel=0.01)
+
+
+def test_lugre_step_response_time_constant():
+    """Linearised LuGre: dz/dt = v_r − c·z, c = σ0|v_r|/g + κ|ωR|/L  ->  τ = 1/c."""
+    tyre = build("tyre", "lugre_dry")
+    p = tyre.p
+    vx, slip = 30.0, -0.002
+    w = omega_for(slip, vx)
+    vr = slip * vx
+    g = p["mu_coulomb"] + (p["mu_static"] - p["mu_coulomb"]) * math.exp(-abs(vr) / p["stribeck_velocity"])
+    tau = 1.0 / (p["sigma0_x"] * abs(vr) / g + p["kappa"] / p["contact_length"] * w * R)
+    final = tyre.evaluate(settle(tyre, FZ, vx, 0.0, w), FZ, vx, 0.0, w, R)[0]
+    x, t, h = tyre.initial_state(), 0.0, tau / 2000
+    while abs(tyre.evaluate(x, FZ, vx, 0.0, w, R)[0]) < (1 - math.exp(-1)) * abs(final):
+        k1 = tyre.derivative(x, FZ, vx, 0.0, w, R)
+        k2 = tyre.derivative(x + h * k1, FZ, vx, 0.0, w, R)
+        x, t = x + 0.5 * h * (k1 + k2), t + h
+    assert t == pytest.approx(tau, rel=0.01)
+
+
+# --- Pacejka: the analytic peak -----------------------------------------------------------------------
+
+def mf_peak(b: float, c: float, e: float) -> float:
+    """x_peak solving B x − E(B x − atan B x) = tan(π/(2C)) (bisection; monotone for E < 1)."""
+    target = math.tan(math.pi / (2 * c))
+    lo, hi = 0.0, 1e3 / b
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        u = b * mid
+        lo, hi = (mid, hi) if u - e * (u - math.atan(u)) < target else (lo, mid)
+    return 0.5 * (lo + hi)
+
+
+@pytest.mark.parametrize("variant", ["pacejka_dry", "pacejka_wet"])
+def test_pacejka_peak_location_and_value(variant):
+    tyre = build("tyre", variant)
+    b, c, d, e = tyre.coefficients_x()
+    vx = 50.0
+    slips = -np.linspace(0.0, 0.5, 50001)
+    mu = np.array([-tyre.evaluate([], FZ, vx, 0.0, omega_for(s, vx), R)[0] / FZ for s in slips])
+    i = int(np.argmax(mu))
+    assert -slips[i] == pytest.approx(mf_peak(b, c, e), abs=2e-5)
+    assert mu[i] == pytest.approx(d, rel=1e-7)
+    bcd = tyre.p["slip_stiffness"]
+    assert b * c * d == pytest.approx(bcd)
+
+
+@pytest.mark.parametrize("variant", DRY_TYRES)
+def test_dry_curves_match_the_data_shape(variant):
+    """data.md: μ_peak ≈ 0.8 before 20 % slip, ≈ 0.7·peak at lock (checked at 35 and 70 m/s)."""
+    tyre = build("tyre", variant)
+    for vx in (35.0, 70.0):
+        slips = -np.linspace(0.005, 1.0, 200)
+        mu = []
+        for s in slips:
+            w = omega_for(s, vx)
+            mu.append(-tyre.evaluate(settle(tyre, FZ, vx, 0.0, w), FZ, vx, 0.0, w, R)[0] / FZ)
+        mu = np.array(mu)
+        i = int(np.argmax(mu))
+        assert 0.75 <= mu[i] <= 0.86
+        assert -slips[i] < 0.2
+        assert 0.62 <= mu[-1] / mu[i] <= 0.78
+
+
+def test_wet_scales_friction_not_stiffness():
+    dry, wet = build("tyre", "pacejka_dry"), build("tyre", "pacejka_wet")
+    vx = 40.0
+    small = [t.evaluate([], FZ, vx, 0.0, omega_for(-1e-4, vx), R)[0] for t in (dry, wet)]
+    assert small[1] == pytest.approx(small[0], rel=1e-3)
+    locked = [t.evaluate([], FZ, vx, 0.0, 0.0, R)[0] for t in (dry, wet)]
+    assert locked[1] / locked[0] == pytest.approx(wet.p["mu_scale"], rel=0.15)
+
+
+def test_standstill_and_zero_load_are_finite():
+    for variant in TYRE_VARIANTS:
+        tyre = build("tyre", variant)
+        x = tyre.initial_state()
+        for args in ((FZ, 0.0, 0.0, 0.0), (0.0, 0.0, 0.0, 50.0), (FZ, 0.0, 0.0, 200.0), (FZ, 0.0, 3.0, 0.0)):
+            out = tyre.evaluate(x, *args, R)
+            assert all(math.isfinite(v) for v in out)
+            assert all(math.isfinite(v) for v in tyre.derivative(x, *args, R))
+        assert tyre.evaluate(x, FZ, 0.0, 0.0, 0.0, R)[:3] == pytest.approx((0.0, 0.0, 0.0))
+
+
+def test_signs_braking_and_side_slip():
+    for variant in DRY_TYRES:
+        tyre = build("tyre", variant)
+        vx = 30.0
+        w = omega_for(-0.1, vx)
+        fx, _, _, slip, _ = tyre.evaluate(settle(tyre, FZ, vx, 0.0, w), FZ, vx, 0.0, w, R)
+        assert fx < 0 and slip == pytest.approx(-0.1)
+        fx, fy, mz, _, alpha = tyre.evaluate(settle(tyre, FZ, vx, 1.0, vx / R), FZ, vx, 1.0, vx / R, R)
+        assert fy < 0 and alpha > 0 and mz > 0  # force opposes the side slip, moment aligns
+
+
+# --- property-based: bounds, no NaN, no runaway -------------------------------------------------------
+
+inputs = dict(
+    fz=st.floats(0.0, 4e5), vx=st.floats(0.0, 100.0), vy=st.floats(-5.0, 5.0), omega=st.floats(0.0, 200.0),
+)
+
+
+@pytest.mark.parametrize("variant", TYRE_VARIANTS)
+@settings(max_examples=60, deadline=None)
+@given(**inputs, t_frac=st.floats(0.0, 1.0))
+def test_forces_bounded_along_a_trajectory(variant, fz, vx, vy, omega, t_frac):
+    """Integrate the states (ω held) from rest: forces finite and within the friction bound at every
+    evaluated point (the models limit the damped dynamic force to that bound, so no overshoot is
+    allowed beyond rounding), states finite and bounded (|λ'|, |β'| ≤ 1; |z_i| ≤ μ_s/σ0_i)."""
+    tyre = build("tyre", variant)
+    x = settle(tyre, fz, vx, vy, omega, state=None) if t_frac > 0.5 else tyre.initial_state()
+    out = tyre.evaluate(x, fz, vx, vy, omega, R)
+    bound = tyre.friction_bound(fz, vx, vy, omega, R)
+    assert all(math.isfinite(v) for v in out)
+    assert abs(out[0]) <= bound * (1 + 1e-12) + 1e-9
+    assert abs(out[1]) <= bound * (1 + 1e-12) + 1e-9
+    p = tyre.p
+    if tyre.model == "brush":
+        assert np.all(np.abs(x) <= 1.0 + 1e-12)
+    elif tyre.model.startswith("lugre"):
+        lim = p["mu_scale"] * p["mu_static"]
+        assert abs(x[0]) <= lim / p["sigma0_x"] * (1 + 1e-9)
+        assert abs(x[1]) <= lim / p["sigma0_y"] * (1 + 1e-9)
+
+
+@pytest.mark.parametrize("variant", ["brush_dry", "lugre_dry"])
+@settings(max_examples=60, deadline=None)
+@given(**inputs, sx=st.floats(-1.0, 1.0), sy=st.floats(-1.0, 1.0))
+def test_forces_bounded_for_any_reachable_state(variant, fz, vx, vy, omega, sx, sy):
+    """Any state in the invariant set gives finite forces within the bound."""
+    tyre = build("tyre", variant)
+    if tyre.model == "brush":
+        x = [sx, sy]
+    else:
+        lim = tyre.p["mu_scale"] * tyre.p["mu_static"]
+        x = [sx * lim / tyre.p["sigma0_x"], sy * lim / tyre.p["sigma0_y"]]
+    out = tyre.evaluate(x, fz, vx, vy, omega, R)
+    bound = tyre.friction_bound(fz, vx, vy, omega, R)
+    assert all(math.isfinite(v) for v in out)
+    assert math.hypot(out[0], out[1]) <= bound * (1 + 1e-12) + 1e-9

@@ -1,0 +1,138 @@
+"""Wheel and wheel station: free rolling, stick/slip brake, stiffness at low speed, bounds."""
+from __future__ import annotations
+
+import math
+
+import pytest
+from hypothesis import given, settings, strategies as st
+
+from gear_plugin.components import ComponentError, build, load_variant
+from gear_plugin.components.wheel import WheelStation
+
+from .fakes import FakeActuator, FakeAntiskid, FakeBrake
+
+FZ = 180e3
+DRY_TYRES = ["brush_dry", "lugre_dry", "pacejka_dry"]
+
+
+def station(tyre="pacejka_dry", wheel="a320_main", braked=True, antiskid=None, wheel_overrides=None, **brake_kw):
+    brake = FakeBrake(**brake_kw) if braked else None
+    return WheelStation(build("tyre", tyre), build("wheel", wheel, wheel_overrides),
+                        brake, FakeActuator() if braked else None, antiskid)
+
+
+@pytest.mark.parametrize("variant", ["a320_main", "a320_nose"])
+def test_wheel_variants(variant):
+    v = load_variant("wheel", variant)
+    assert all(p.source for p in v.parameters.values())
+    w = build("wheel", variant)
+    assert 0.3 < w.radius < 0.6 and w.inertia > 0
+    assert w.rolling_torque(FZ) == pytest.approx(w.p["rolling_resistance"] * FZ * w.radius)
+
+
+def test_bad_wheel_and_station_are_clear_errors():
+    with pytest.raises(ComponentError, match="inertia"):
+        build("wheel", "a320_main", {"inertia": -1.0})
+    with pytest.raises(ComponentError, match="actuator"):
+        WheelStation(build("tyre", "pacejka_dry"), build("wheel", "a320_main"), FakeBrake(), None)
+    with pytest.raises(ComponentError, match="antiskid"):
+        WheelStation(build("tyre", "pacejka_dry"), build("wheel", "a320_nose"), None, None, FakeAntiskid())
+
+
+@pytest.mark.parametrize("tyre", DRY_TYRES)
+@pytest.mark.parametrize("vx", [0.5, 3.0, 30.0, 90.0])
+@pytest.mark.parametrize("omega0_factor", [0.0, 2.0])
+def test_free_rolling_converges_to_vx_over_r(tyre, vx, omega0_factor):
+    """Unbraked, no rolling resistance: ω → vx/R from a stopped (touch-down) or over-spun wheel."""
+    s = station(tyre, "a320_nose", braked=False, wheel_overrides={"rolling_resistance": 0.0})
+    r = s.wheel.radius
+    s.reset(omega0_factor * vx / r)
+    for _ in range(int(max(3.0, 10.0 / vx) * 120)):
+        s.step(FZ / 4, vx, 0.0, 0.0, vx, 1 / 120, 10)
+    assert s.omega * r / vx == pytest.approx(1.0, abs=1e-5)
+    assert abs(s.fx) < 1e-4 * FZ
+
+
+@pytest.mark.parametrize("tyre", DRY_TYRES)
+def test_rolling_resistance_is_the_free_rolling_drag(tyre):
+    """fx → −c_rr·fz at steady free rolling; slip ≈ −c_rr/(slope of μ(λ)) (small)."""
+    s = station(tyre, braked=False)
+    vx = 40.0
+    s.reset(vx / s.wheel.radius)
+    for _ in range(600):
+        fx, _, _ = s.step(FZ, vx, 0.0, 0.0, vx, 1 / 120, 10)
+    assert fx == pytest.approx(-s.wheel.p["rolling_resistance"] * FZ, rel=1e-4)
+    assert -0.01 < s.slip < 0.0
+
+
+@pytest.mark.parametrize("tyre", DRY_TYRES)
+def test_strong_brake_holds_the_wheel_exactly_and_never_reverses_it(tyre):
+    s = station(tyre, torque_per_force_m=5.0)
+    vx = 20.0
+    s.reset(vx / s.wheel.radius)
+    omegas = []
+    for _ in range(240):
+        s.step(FZ, vx, 0.0, 100.0, vx, 1 / 120, 10)
+        omegas.append(s.omega)
+    assert min(omegas) >= 0.0
+    assert omegas[-1] == 0.0  # stuck: held exactly
+    assert s.slip == pytest.approx(-1.0)
+    assert s.brake_torque < s.brake.torque_capacity(s.clamp_force)  # only what is needed to hold
+
+
+@pytest.mark.parametrize("tyre", DRY_TYRES)
+def test_parked_wheel_at_standstill_stays_at_rest(tyre):
+    s = station(tyre, torque_per_force_m=5.0)
+    s.reset(0.0)
+    for _ in range(240):
+        s.step(FZ, 0.0, 0.0, 100.0, 0.0, 1 / 120, 10)
+    assert s.omega == 0.0 and s.fx == pytest.approx(0.0, abs=1e-6)
+    assert s.brake_heat_j == 0.0
+
+
+@pytest.mark.parametrize("tyre", DRY_TYRES)
+@pytest.mark.parametrize("vx", [0.2, 1.0, 5.0])
+def test_stiff_low_speed_single_substep_is_stable(tyre, vx):
+    """|λ| ≈ slope·fz·R²/(I·V) is up to ~10⁵ /s here; h = 1/120 s with one sub-step (hλ ~ 10³)
+    must neither oscillate nor blow up: the wheel goes monotonically to free rolling."""
+    s = station(tyre, braked=False)
+    r = s.wheel.radius
+    s.reset(0.5 * vx / r)
+    errors = []
+    for _ in range(240):
+        s.step(FZ, vx, 0.0, 0.0, vx, 1 / 120, 1)
+        assert math.isfinite(s.omega) and math.isfinite(s.fx)
+        errors.append(abs(s.omega * r - vx))
+    assert errors[-1] < 0.02 * vx
+    assert max(errors) <= 0.5 * vx * (1 + 1e-9)
+
+
+def test_nose_wheel_has_no_brake_records():
+    s = station("brush_dry", "a320_nose", braked=False)
+    s.reset(20.0 / s.wheel.radius)
+    s.step(FZ / 8, 20.0, 0.5, 50.0, 20.0, 1 / 120, 10)
+    assert s.brake_torque == 0.0 and s.brake_heat_j == 0.0 and math.isnan(s.temperature)
+    assert s.fy < 0.0
+
+
+@pytest.mark.parametrize("tyre", DRY_TYRES)
+@settings(max_examples=25, deadline=None)
+@given(fz=st.floats(0.0, 4e5), vx=st.floats(0.0, 100.0), vy=st.floats(-5.0, 5.0),
+       omega0=st.floats(0.0, 200.0), current=st.floats(0.0, 100.0), torque_gain=st.floats(0.0, 2.0))
+def test_station_property_no_nan_bounded_no_runaway(tyre, fz, vx, vy, omega0, current, torque_gain):
+    """Any load/speed/spin/brake: finite, |fx|,|fy| ≤ bound (the sub-step mean of bounded values),
+    no runaway. The static Pacejka tyre gives 0 ≤ ω ≤ max(ω0, vx/R) exactly (nothing turns the
+    wheel back). The dynamic tyres add the tread-spring/wheel-inertia mode, damped but (nearly
+    unloaded) under-damped: a passive damped oscillator rebounds by less than its initial excursion
+    and overshoots a step by less than 100 %, so −s ≤ ω ≤ 2s + 0.05 rad/s, s = max(ω0, vx/R)."""
+    s = station(tyre, torque_per_force_m=torque_gain)
+    s.reset(omega0)
+    r = s.wheel.radius
+    bound = s.tyre.friction_bound(fz, vx, vy, max(omega0, vx / r), r)
+    scale = max(omega0, vx / r)
+    low, high = (0.0, scale * (1 + 1e-9) + 1e-9) if s.tyre.n_states == 0 else (-scale, 2.0 * scale + 0.05)
+    for _ in range(60):
+        fx, fy, mz = s.step(fz, vx, vy, current, vx, 1 / 120, 10)
+        assert all(math.isfinite(v) for v in (fx, fy, mz, s.omega, *s.state))
+        assert abs(fx) <= bound * (1 + 1e-9) + 1e-6 and abs(fy) <= bound * (1 + 1e-9) + 1e-6
+        assert low <= s.omega <= high
