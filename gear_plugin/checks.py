@@ -1,16 +1,39 @@
-"""Certification checks on a run's summary, each naming the rule it implements.
+"""Certification checks of one run, each naming the rule it implements.
 
-A check is ``{name, rule, value, limit, unit, passed}``; ``passed`` is None when the run gives no
-value (for example no full stop within the time limit, which fails the accelerate-stop check).
+A check is ``{name, rule, value, limit, unit, passed}``; a check without a value (no full stop within
+the time limit) fails. Checks that do not apply (brake energy without brake models, wet-runway rules
+on a dry runway) are left out of the list.
 """
 from __future__ import annotations
 
 from typing import Callable
 
+import numpy as np
+
 from gear_plugin import units
 from gear_plugin.scenario import Scenario
 
 MIN_MEAN_DECEL_MPS2 = 6.0 * units.FT  # 6 ft/s²: 25.735(f)(2) / TSO-C135 RTO minimum (data.md [M])
+
+# FAR 25.109(c)(1): μ_t/g,max = a(V/100)³ + b(V/100)² + c(V/100) + d, V true ground speed in kt,
+# per maximum tyre pressure (psi); linear interpolation between pressures (data.md [M]: the CFR
+# prints the table as an image).
+WET_MU_TABLE_PSI = (50.0, 100.0, 200.0, 300.0)
+WET_MU_COEFFS = ((-0.0350, 0.306, -0.851, 0.883), (-0.0437, 0.320, -0.805, 0.804),
+                 (-0.0331, 0.252, -0.658, 0.692), (-0.0401, 0.263, -0.611, 0.614))
+# FAR 25.109(c)(2) antiskid efficiency by system type [A]; our variants by name.
+ANTISKID_EFFICIENCY = {"on_off": 0.30, "quasi_modulating": 0.50, "modulating": 0.80}
+JSBSIM_ANTISKID = "modulating"  # JSBSim's brake law assumes an ideal antiskid (FGLGear source)
+
+
+def wet_braking_mu(v_mps: float | np.ndarray, tyre_pressure_psi: float) -> float | np.ndarray:
+    """FAR 25.109(c)(1) maximum tyre-to-ground wet braking coefficient at ground speed ``v_mps``."""
+    x = np.asarray(v_mps) / units.KT / 100.0
+    per_pressure = [a * x**3 + b * x**2 + c * x + d for a, b, c, d in WET_MU_COEFFS]
+    p = min(max(tyre_pressure_psi, WET_MU_TABLE_PSI[0]), WET_MU_TABLE_PSI[-1])
+    i = int(np.clip(np.searchsorted(WET_MU_TABLE_PSI, p) - 1, 0, len(WET_MU_TABLE_PSI) - 2))
+    w = (p - WET_MU_TABLE_PSI[i]) / (WET_MU_TABLE_PSI[i + 1] - WET_MU_TABLE_PSI[i])
+    return (1.0 - w) * per_pressure[i] + w * per_pressure[i + 1]
 
 
 def _check(name: str, rule: str, value: float | None, limit: float, unit: str,
@@ -19,9 +42,39 @@ def _check(name: str, rule: str, value: float | None, limit: float, unit: str,
     return {"name": name, "rule": rule, "value": value, "limit": limit, "unit": unit, "passed": passed}
 
 
-def evaluate_checks(sc: Scenario, summary: dict) -> list[dict]:
+def wet_accelerate_stop_distance_m(sc: Scenario, summary: dict, ts: dict[str, np.ndarray],
+                                   braked_share: float) -> float | None:
+    """FAR 25.109(b)-(c): the run's distance to brake onset, then a stop from the onset speed with the
+    wet braking coefficient: dv/dt = −η·μ_(c)(v)·g·f_b − D(v)/m, f_b = share of the weight on braked
+    wheels, D from the run's aerodynamic power; plus 2 s × V1."""
+    if summary["brake_onset_time_s"] is None:
+        return None
+    t, v = ts["time_s"], ts["ground_speed_mps"]
+    i_on = int(np.searchsorted(t, summary["brake_onset_time_s"]))
+    eta = ANTISKID_EFFICIENCY.get(_antiskid(sc, summary))
+    if eta is None:
+        return None
+    m = summary["mass_kg"]
+    recent = slice(max(i_on - 50, 0), i_on + 1)  # drag coefficient D/v² from the last 0.25 s before onset
+    drag_per_v2 = max(-float(np.median(ts["aero_power_w"][recent] / np.maximum(v[recent], 1.0) ** 3)), 0.0)
+    speeds = np.linspace(0.0, float(v[i_on]), 400)
+    decel = eta * wet_braking_mu(speeds, sc.checks.tyre_pressure_psi) * units.G0 * braked_share \
+        + drag_per_v2 * speeds**2 / m
+    dist = float(np.trapezoid(speeds / decel, speeds))  # ∫ v dv / a(v)
+    return float(ts["along_cg_m"][i_on] - ts["along_cg_m"][0]) + dist + 2.0 * summary["v1_mps"]
+
+
+def _antiskid(sc: Scenario, summary: dict) -> str:
+    wheels = summary.get("wheels")
+    if not wheels:
+        return JSBSIM_ANTISKID
+    names = {w["antiskid"] for w in wheels.values() if w["antiskid"] is not None}
+    return min(names, key=lambda n: ANTISKID_EFFICIENCY.get(n, -1.0))  # the least efficient governs
+
+
+def evaluate_checks(sc: Scenario, summary: dict, ts: dict[str, np.ndarray], braked_share: float) -> list[dict]:
     """The FAR checks of one run."""
-    return [
+    checks = [
         _check("accelerate_stop_distance", "FAR 25.109(a): accelerate-stop distance + 2 s at V1 ≤ runway length",
                summary["far_asd_m"], sc.runway.length_m, "m", lambda v, lim: v <= lim),
         _check("mean_deceleration", "FAR 25.735(f)(2) / TSO-C135: mean deceleration brake onset → stop ≥ 6 ft/s²",
@@ -29,3 +82,13 @@ def evaluate_checks(sc: Scenario, summary: dict) -> list[dict]:
         _check("lateral_excursion", "runway lateral excursion: max |cross-track| of any gear ≤ runway half-width",
                summary["max_abs_cross_track_any_gear_m"], sc.runway.width_m / 2.0, "m", lambda v, lim: v <= lim),
     ]
+    for wheel, energy in summary.get("brake_energy_j", {}).items():
+        checks.append(_check(f"brake_energy_{wheel}", "FAR 25.109(i) / 25.735(f): energy absorbed by the brake ≤ its rated energy",
+                             energy, summary["brake_rated_energy_j"][wheel], "J", lambda v, lim: v <= lim))
+    if sc.runway.surface == "wet":
+        wet = wet_accelerate_stop_distance_m(sc, summary, ts, braked_share)
+        checks.append(_check("wet_accelerate_stop_distance",
+                             "FAR 25.109(b)-(c): ASD with the wet braking coefficient × antiskid efficiency + 2 s at V1 ≤ runway length",
+                             None if wet is None else max(wet, summary["far_asd_m"] or 0.0), sc.runway.length_m, "m",
+                             lambda v, lim: v <= lim))
+    return checks

@@ -13,7 +13,7 @@ from gear_plugin.fdm.aircraft_copy import AircraftError
 from gear_plugin.scenario import ScenarioError, field_table
 from gear_plugin.errors import SimulationError
 
-USER_ERRORS = (ScenarioError, AircraftError, ComponentError)
+USER_ERRORS = (ScenarioError, AircraftError, ComponentError, FileNotFoundError)
 
 
 def _cmd_run(args: argparse.Namespace) -> int:
@@ -26,6 +26,26 @@ def _cmd_run(args: argparse.Namespace) -> int:
     for c in result.summary["checks"]:
         print(f"{'PASS' if c['passed'] else 'FAIL'}  {c['rule']}: {c['value']} (limit {c['limit']} {c['unit']})")
     print(f"outputs in {args.out}")
+    return 0
+
+
+def _cmd_compare(args: argparse.Namespace) -> int:
+    from pathlib import Path
+
+    from gear_plugin.compare import compare, resolve_runs
+
+    out = Path(args.out)
+    for path in compare(resolve_runs(args.runs, out), out):
+        print(path)
+    return 0
+
+
+def _cmd_report(args: argparse.Namespace) -> int:
+    from pathlib import Path
+
+    from gear_plugin.report import write_report
+
+    print(write_report([Path(r) for r in args.runs], Path(args.out)))
     return 0
 
 
@@ -46,6 +66,14 @@ def build_parser() -> argparse.ArgumentParser:
                      help="override a scenario field, e.g. --set wind.speed_mps=8 (repeatable)")
     run.add_argument("--no-plots", action="store_true", help="write summary and time series only")
     run.set_defaults(func=_cmd_run)
+    cmp_ = sub.add_parser("compare", help="overlaid plots and a table of several runs")
+    cmp_.add_argument("runs", nargs="+", help="run folders (from gear-plugin run) or scenario files to run")
+    cmp_.add_argument("--out", required=True, help="output folder")
+    cmp_.set_defaults(func=_cmd_compare)
+    rep = sub.add_parser("report", help="one self-contained HTML page of several runs")
+    rep.add_argument("runs", nargs="+", help="run folders (from gear-plugin run)")
+    rep.add_argument("--out", required=True, help="HTML file to write")
+    rep.set_defaults(func=_cmd_report)
     fields = sub.add_parser("fields", help="print every scenario field with unit and allowed range")
     fields.set_defaults(func=_cmd_fields)
     return parser

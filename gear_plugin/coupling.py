@@ -231,6 +231,7 @@ class DetailedGear:
                 "actuator": _variant(self.sc, w.unit, "actuator"), "antiskid": _variant(self.sc, w.unit, "antiskid"),
             } for w in self.wheels},
             "brake_energy_j": {w.name: w.station.brake.energy_j for w in braked},
+            "brake_rated_energy_j": {w.name: w.station.brake.p["rated_energy"] for w in braked},
             "peak_brake_temperature_k": dict(self._peak_temperature),
             "energy_j": self._energies(),
             "energy_after_onset_j": self._since_onset(),

@@ -125,6 +125,17 @@ def auto_units(root: etree._Element) -> list[UnitSpec]:
     return out
 
 
+def braked_weight_share(root: etree._Element) -> float:
+    """Share of the static weight carried by the braked (LEFT / RIGHT brake group) BOGEY contacts."""
+    bogeys = [c for c in root.findall("./ground_reactions/contact") if c.get("type", "BOGEY").upper() == "BOGEY"]
+    mains = [c for c in bogeys if _brake_group(c) in ("LEFT", "RIGHT")]
+    noses = [c for c in bogeys if _brake_group(c) == "NONE" and _max_steer_deg(c) > 0.0]
+    if not mains:
+        return 0.0
+    loads = _static_loads(root, mains + noses)
+    return sum(loads[c.get("name")] for c in mains) / sum(loads.values())
+
+
 def _brake_group(c: etree._Element) -> str:
     return (c.findtext("brake_group") or "NONE").strip().upper()
 

@@ -23,6 +23,7 @@ def write_atomic(path: Path, write: Callable[[io.IOBase], None], binary: bool = 
     try:
         with os.fdopen(fd, "wb" if binary else "w", **({} if binary else {"newline": ""})) as f:
             write(f)
+        os.chmod(tmp, 0o644)  # mkstemp creates 0600; outputs are meant to be shared
         os.replace(tmp, path)
     except BaseException:
         os.unlink(tmp)
@@ -30,8 +31,9 @@ def write_atomic(path: Path, write: Callable[[io.IOBase], None], binary: bool = 
 
 
 def write_outputs(result: Result, out_dir: str | Path, plots: bool = True) -> Path:
-    """Write summary.json, timeseries.csv (and PNG plots) of ``result`` into ``out_dir``."""
+    """Write scenario.json (the validated scenario), timeseries.csv, the PNG plots and summary.json."""
     out = Path(out_dir)
+    write_atomic(out / "scenario.json", lambda f: json.dump(result.scenario.model_dump(), f, indent=2))
     write_atomic(out / "timeseries.csv", lambda f: _write_csv(result, f))
     if plots:
         from gear_plugin.plots import write_run_plots
@@ -48,3 +50,18 @@ def _write_csv(result: Result, f) -> None:
     w.writerow(names)
     cols = [result.timeseries[n] for n in names]
     w.writerows(zip(*(c.tolist() for c in cols)))
+
+
+def load_run(run_dir: str | Path) -> tuple[dict, dict]:
+    """Read back a run folder: (summary, time series as numpy arrays). Errors name the folder."""
+    import numpy as np
+
+    run = Path(run_dir)
+    try:
+        summary = json.loads((run / "summary.json").read_text())
+        with open(run / "timeseries.csv", newline="") as f:
+            rows = list(csv.reader(f))
+    except (OSError, ValueError) as exc:
+        raise FileNotFoundError(f"{run}: not a complete run folder (summary.json + timeseries.csv): {exc}") from None
+    data = np.array(rows[1:], dtype=float)
+    return summary, {name: data[:, i] for i, name in enumerate(rows[0])}

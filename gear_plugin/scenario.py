@@ -130,6 +130,13 @@ class SimulationSection(_Section):
     stop_speed_mps: float = Field(0.2, gt=0, le=5, description="full stop: ground speed below this after brake onset, m/s")
 
 
+class ChecksSection(_Section):
+    tyre_pressure_psi: float = Field(
+        209.0, ge=50, le=300,
+        description="main-tyre maximum operating pressure for the FAR 25.109(c) wet-runway braking coefficient, psi (A320: 14.4 bar)",
+    )
+
+
 class Scenario(_Section):
     name: str = Field(description="scenario name, used in outputs")
     description: str = Field("", description="free text")
@@ -143,6 +150,7 @@ class Scenario(_Section):
     autobrake: AutobrakeSection = AutobrakeSection()
     gear: GearSection = GearSection()
     simulation: SimulationSection = SimulationSection()
+    checks: ChecksSection = ChecksSection()
 
 
 def load_scenario(path: str | Path, overrides: list[str] | None = None) -> Scenario:

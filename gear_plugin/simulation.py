@@ -24,6 +24,7 @@ from gear_plugin.errors import SimulationError
 from gear_plugin.fdm.engines import AutomatonEngines
 from gear_plugin.fdm.jsbsim_gear import JsbsimGear
 from gear_plugin.fdm.model import AircraftModel, slug
+from gear_plugin.gear_system import braked_weight_share
 from gear_plugin.scenario import Scenario
 
 
@@ -139,7 +140,9 @@ class Simulation:
         series = {k: np.array([r[k] for r in rows]) for k in rows[0]}
         summary = summarise(self.scenario, series, reason, self.autobrake.engaged_at_s, self.left_main)
         summary.update(self.gear.summary())
-        summary["checks"] = evaluate_checks(self.scenario, summary)
+        summary["mass_kg"] = self.aircraft.props.get("inertia/mass-slugs") * units.SLUG
+        share = braked_weight_share(self.aircraft.copy.tree.getroot())
+        summary["checks"] = evaluate_checks(self.scenario, summary, series, share)
         return Result(self.scenario, series, summary, reason)
 
     def close(self) -> None:

@@ -2,6 +2,8 @@
 
 JSBSim's brake law (FGLGear, read in the 1.3.3 source): μ_brake = μ_roll + cmd·(μ_static − μ_roll),
 no torque, no actuator, no wheel dynamics. The brake demand goes to fcs/left|right-brake-cmd-norm.
+JSBSim has no runway surface: on a wet runway the static and dynamic friction coefficients of every
+BOGEY are multiplied by WET_FRICTION_FACTOR, the same factor as our wet tyre variants.
 """
 from __future__ import annotations
 
@@ -10,6 +12,8 @@ from typing import Callable
 from lxml import etree
 
 from gear_plugin.fdm.model import AircraftModel
+
+WET_FRICTION_FACTOR = 0.5  # FAR 25.109(c)(1) wet μ / ESDU dry μ at 70 kt, as components/data/tyre/*_wet.toml
 
 
 class JsbsimGear:
@@ -22,6 +26,11 @@ class JsbsimGear:
 
     def attach(self, aircraft: AircraftModel) -> None:
         p = aircraft.props
+        if aircraft.scenario.runway.surface == "wet":
+            for c in aircraft.bogeys():
+                for coeff in ("static_friction_coeff", "dynamic_friction_coeff"):
+                    path = f"gear/unit[{c.index}]/{coeff}"
+                    p.set(path, p.get(path) * WET_FRICTION_FACTOR)
         self._cmd = [p.node(f"fcs/{side}-brake-cmd-norm", create=True) for side in ("left", "right")]
 
     def apply(self, demand: tuple[float, float], dt: float) -> None:
