@@ -1,14 +1,18 @@
-"""Wheel brakes: clamp force -> friction torque capacity, absorbed power -> heat-sink temperature.
+"""Wheel brakes: clamp force -> friction torque capacity, absorbed power -> heat-sink and rim temperatures.
 
 Model ``carbon_disc``: multi-disc carbon-carbon heat sink (rotors keyed to the wheel, stators to
-the torque tube), lumped into one thermal node. Parameter derivations: docs/brakes_actuators.md.
+the torque tube), lumped into one thermal node, coupled to a second node, the wheel rim / tyre bead
+where the fuse plugs sit. Parameter derivations: docs/brakes_actuators.md.
 """
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 from typing import Protocol
 
 from gear_plugin.components.base import Component, ComponentError, register
+
+FUSE_TIME_TOLERANCE_S = 1e-3   # bracket width of the fuse-release time root (bisection)
 
 
 class Brake(Protocol):
@@ -20,14 +24,16 @@ class Brake(Protocol):
     absorb(power_w, dt)
         Heat the sink with the dissipated friction power P = |T·ω| ≥ 0 (W) held for dt seconds.
     reset()
-        Cold brake: temperature = initial temperature, no energy, fuse plug intact.
+        Cold brake: temperatures = initial temperature, no energy, fuse plug intact.
     Attributes
-        temperature_k    heat-sink bulk temperature, K
-        energy_j         cumulative absorbed energy ∫P dt, J
-        fuse_plug_blown  True once temperature_k ≥ fuse temperature (latched until reset)
+        temperature_k      heat-sink bulk temperature, K
+        rim_temperature_k  wheel rim / tyre bead temperature at the fuse plugs, K
+        energy_j           cumulative absorbed energy ∫P dt, J
+        fuse_plug_blown    True once rim_temperature_k ≥ fuse temperature (latched until reset)
     """
 
     temperature_k: float
+    rim_temperature_k: float
     energy_j: float
     fuse_plug_blown: bool
 
@@ -38,17 +44,48 @@ class Brake(Protocol):
     def reset(self) -> None: ...
 
 
+@dataclass(frozen=True)
+class CooldownForecast:
+    """What the rim does from now on with no more heat input (closed form of the two-node system).
+
+    peak_rim_temperature_k    highest rim temperature from now on (now included), K
+    time_to_peak_s            when it is reached, s from now (0: the rim is already cooling;
+                              inf: no cooling to ambient, the rim tends to the mixed temperature)
+    time_to_fuse_release_s    when the rim reaches the fuse temperature, s from now
+                              (0: already blown or at it now; inf: never)
+    """
+
+    peak_rim_temperature_k: float
+    time_to_peak_s: float
+    time_to_fuse_release_s: float
+
+
+def _phi1(z: float) -> float:
+    """φ1(z) = (e^z − 1)/z, φ1(0) = 1 (exact integrator of y' = λy + g over one step)."""
+    return math.expm1(z) / z if z != 0.0 else 1.0
+
+
 @register("brake", "carbon_disc")
 class CarbonDiscBrake(Component):
-    """Multi-disc carbon brake with a lumped heat sink.
+    """Multi-disc carbon brake: lumped heat sink (node h) and wheel rim / tyre bead (node r).
 
     Torque:  T = ε·μ_pad·n_faces·r_eff·max(F, 0)                         [N·m]
              ε = effectiveness = 1 − wear loss (paper: worn brake 5 % less effective, ε = 0.95)
-    Heat:    m·c_p·dT/dt = P − G·(T − T_amb),  G = h·A                  [W]
-             exact update over dt for constant P: with τ = m·c_p/G and T_eq = T_amb + P/G,
-             T(t+dt) = T_eq + (T − T_eq)·e^(−dt/τ);  G = 0 gives T += P·dt/(m·c_p).
-    Fuse:    fuse_plug_blown latches when T ≥ T_fuse. This lumped model puts the plug at the
-             heat-sink temperature; the real plug is in the wheel rim and lags it by minutes.
+    Heat (θ = T − T_amb, excess temperatures, K):
+             C_h dθ_h/dt = P − G·(θ_h − θ_r) − G_h·θ_h                  [W]
+             C_r dθ_r/dt =     G·(θ_h − θ_r) − G_r·θ_r
+             C_h = m_hs c_hs, C_r = m_rim c_rim; G = heat sink -> rim conductance (conduction through
+             the drive keys, torque tube/axle/bearings, radiation and convection across the heat-shield
+             gap, linearised); G_h = heat sink -> ambient, G_r = rim -> ambient (h_rim·A).
+             In w = C^½θ the system is w' = S·w + f, S = −C^−½ K C^−½ symmetric (eigenvalues
+             λ1 ≥ λ2, real, ≤ 0; orthonormal eigenvectors Q). For P constant over dt the update is
+             exact in the eigenbasis y = Qᵀw: y_i ← y_i + dt·φ1(λ_i dt)·(λ_i y_i + (Qᵀf)_i),
+             φ1(z) = (e^z − 1)/z — unconditionally stable, and for G_h = G_r = 0 it conserves
+             C_h θ_h + C_r θ_r exactly (to rounding): heat in = C_h Δθ_h + C_r Δθ_r.
+    Fuse:    fuse_plug_blown latches when the RIM temperature ≥ T_fuse (the plugs are in the wheel);
+             the heat sink passes 183 °C during a hard stop, the rim only minutes later.
+    Forecast: :meth:`forecast` gives the rim's peak and the fuse-release time after the stop from
+             the closed form θ_r(t) = a1 e^{λ1 t} + a2 e^{λ2 t} (P = 0), see its docstring.
     """
 
     PARAMETERS = {
@@ -59,25 +96,33 @@ class CarbonDiscBrake(Component):
         "heat_sink_mass": "kg",
         "specific_heat": "J/(kg*K)",
         "cooling_conductance": "W/K",
+        "rim_mass": "kg",
+        "rim_specific_heat": "J/(kg*K)",
+        "rim_conductance": "W/K",
+        "rim_cooling_conductance": "W/K",
         "ambient_temperature": "K",
         "initial_temperature": "K",
         "fuse_temperature": "K",
         "rated_energy": "J",
     }
     INPUTS = {"clamp_force_n": "N", "power_w": "W"}
-    OUTPUTS = {"torque_capacity_nm": "N*m", "temperature_k": "K", "energy_j": "J", "fuse_plug_blown": "1"}
+    OUTPUTS = {"torque_capacity_nm": "N*m", "temperature_k": "K", "rim_temperature_k": "K", "energy_j": "J",
+               "fuse_plug_blown": "1"}
 
     def __init__(self, parameters):
         super().__init__(parameters)
         p = self.p
-        for name in ("pad_friction", "effective_radius", "heat_sink_mass", "specific_heat",
-                     "ambient_temperature", "initial_temperature", "fuse_temperature", "rated_energy"):
+        for name in ("pad_friction", "effective_radius", "heat_sink_mass", "specific_heat", "rim_mass",
+                     "rim_specific_heat", "ambient_temperature", "initial_temperature", "fuse_temperature",
+                     "rated_energy"):
             self._require(name, p[name] > 0.0, "> 0")
         self._require("friction_faces", p["friction_faces"] >= 1 and p["friction_faces"] == int(p["friction_faces"]),
                       "integer >= 1")
         self._require("effectiveness", 0.0 <= p["effectiveness"] <= 1.0, "0 <= value <= 1")
-        self._require("cooling_conductance", p["cooling_conductance"] >= 0.0, ">= 0")
+        for name in ("cooling_conductance", "rim_conductance", "rim_cooling_conductance"):
+            self._require(name, p[name] >= 0.0, ">= 0")
         self._torque_per_newton = p["effectiveness"] * p["pad_friction"] * p["friction_faces"] * p["effective_radius"]
+        self._setup_thermal()
         self.reset()
 
     def _require(self, name: str, ok: bool, allowed: str) -> None:
@@ -85,16 +130,46 @@ class CarbonDiscBrake(Component):
             raise ComponentError(
                 f"brake model '{self.model}': parameter '{name}' = {self.p[name]!r}; allowed: {allowed}")
 
+    def _setup_thermal(self) -> None:
+        """Eigen-decomposition of S = −C^−½ K C^−½ (symmetric 2×2, closed form)."""
+        p = self.p
+        c_h, c_r = self.heat_capacity, self.rim_heat_capacity
+        g, g_h, g_r = p["rim_conductance"], p["cooling_conductance"], p["rim_cooling_conductance"]
+        a, c, b = -(g + g_h) / c_h, -(g + g_r) / c_r, g / math.sqrt(c_h * c_r)
+        phi = 0.5 * math.atan2(2.0 * b, a - c)          # rotation onto the eigenvector of the larger λ
+        cs, sn = math.cos(phi), math.sin(phi)
+        self._q = ((cs, -sn), (sn, cs))                 # columns: eigenvectors of λ1, λ2
+        # λ2 = mean − radius has no cancellation; λ1 = det(S)/λ2 with det(S) = det(K)/(C_h C_r) ≥ 0
+        # written without subtraction, so a system without cooling has λ1 = 0 exactly.
+        lam2 = min(0.5 * (a + c) - math.hypot(0.5 * (a - c), b), 0.0)
+        det = (g * g_h + g * g_r + g_h * g_r) / (c_h * c_r)
+        lam1 = det / lam2 if lam2 < 0.0 else 0.0
+        self._lam = (lam1, lam2)
+        self._sqrt_c = (math.sqrt(c_h), math.sqrt(c_r))
+
     @property
     def heat_capacity(self) -> float:
-        """m·c_p, J/K."""
+        """Heat sink m·c_p, J/K."""
         return self.p["heat_sink_mass"] * self.p["specific_heat"]
 
     @property
+    def rim_heat_capacity(self) -> float:
+        """Rim / tyre bead m·c_p, J/K."""
+        return self.p["rim_mass"] * self.p["rim_specific_heat"]
+
+    def eigenvalues(self) -> tuple[float, float]:
+        """(λ1, λ2), 1/s, λ2 ≤ λ1 ≤ 0: the modes of the two-node system (C⁻¹K has eigenvalues −λ)."""
+        return self._lam
+
+    def time_constants(self) -> tuple[float, float]:
+        """(τ_slow, τ_fast) = (−1/λ1, −1/λ2), s (inf for a zero eigenvalue): overall cool-down and
+        heat-sink/rim equalisation."""
+        return tuple(-1.0 / lam if lam < 0.0 else math.inf for lam in self._lam)  # type: ignore[return-value]
+
+    @property
     def cooling_time_constant(self) -> float:
-        """τ = m·c_p/G, s (infinite without cooling)."""
-        g = self.p["cooling_conductance"]
-        return self.heat_capacity / g if g > 0.0 else math.inf
+        """τ_slow = −1/λ1, s: the time constant of the final cool-down (infinite without cooling)."""
+        return self.time_constants()[0]
 
     @property
     def rated_energy_exceeded(self) -> bool:
@@ -102,19 +177,92 @@ class CarbonDiscBrake(Component):
 
     def reset(self) -> None:
         self.temperature_k = self.p["initial_temperature"]
+        self.rim_temperature_k = self.p["initial_temperature"]
         self.energy_j = 0.0
-        self.fuse_plug_blown = self.temperature_k >= self.p["fuse_temperature"]
+        self.fuse_plug_blown = self.rim_temperature_k >= self.p["fuse_temperature"]
 
     def torque_capacity(self, clamp_force_n: float) -> float:
         return self._torque_per_newton * max(clamp_force_n, 0.0)
+
+    def _modal(self) -> tuple[float, float]:
+        """y = Qᵀ C^½ θ of the present state."""
+        t_amb = self.p["ambient_temperature"]
+        w0 = self._sqrt_c[0] * (self.temperature_k - t_amb)
+        w1 = self._sqrt_c[1] * (self.rim_temperature_k - t_amb)
+        (q00, q01), (q10, q11) = self._q
+        return q00 * w0 + q10 * w1, q01 * w0 + q11 * w1
+
+    def _from_modal(self, y0: float, y1: float) -> tuple[float, float]:
+        """(T_h, T_r) in K from modal coordinates."""
+        (q00, q01), (q10, q11) = self._q
+        t_amb = self.p["ambient_temperature"]
+        return (t_amb + (q00 * y0 + q01 * y1) / self._sqrt_c[0], t_amb + (q10 * y0 + q11 * y1) / self._sqrt_c[1])
 
     def absorb(self, power_w: float, dt: float) -> None:
         if not (math.isfinite(power_w) and power_w >= 0.0 and math.isfinite(dt) and dt >= 0.0):
             raise ComponentError(
                 f"brake absorb: power_w = {power_w!r}, dt = {dt!r}; allowed: finite, power_w >= 0 (|T·ω|), dt >= 0")
-        tau = self.cooling_time_constant
-        dt_eff = dt if math.isinf(tau) else -tau * math.expm1(-dt / tau)   # τ(1 − e^(−dt/τ))
-        net = power_w - self.p["cooling_conductance"] * (self.temperature_k - self.p["ambient_temperature"])
-        self.temperature_k += net * dt_eff / self.heat_capacity
+        y0, y1 = self._modal()
+        f = power_w / self._sqrt_c[0]                    # f = C^−½ (P, 0)
+        (q00, q01), _ = self._q
+        l0, l1 = self._lam
+        y0 += dt * _phi1(l0 * dt) * (l0 * y0 + q00 * f)
+        y1 += dt * _phi1(l1 * dt) * (l1 * y1 + q01 * f)
+        self.temperature_k, self.rim_temperature_k = self._from_modal(y0, y1)
         self.energy_j += power_w * dt
-        self.fuse_plug_blown = self.fuse_plug_blown or self.temperature_k >= self.p["fuse_temperature"]
+        self.fuse_plug_blown = self.fuse_plug_blown or self.rim_temperature_k >= self.p["fuse_temperature"]
+
+    def temperatures_after(self, t_s: float) -> tuple[float, float]:
+        """(T_heat_sink, T_rim) in K, t_s seconds from now with no more heat input (closed form)."""
+        if not (t_s >= 0.0):
+            raise ComponentError(f"brake temperatures_after: t_s = {t_s!r}; allowed: >= 0")
+        y0, y1 = self._modal()
+        l0, l1 = self._lam
+        return self._from_modal(y0 * (math.exp(l0 * t_s) if l0 < 0.0 else 1.0),
+                                y1 * (math.exp(l1 * t_s) if l1 < 0.0 else 1.0))
+
+    def forecast(self) -> CooldownForecast:
+        """Peak rim temperature and fuse-release time after the stop, with no more heat input.
+
+        Closed form (not an integration): θ_r(t) = a1 e^{λ1 t} + a2 e^{λ2 t}, a_i = Q_ri·y_i/√C_r
+        (y = Qᵀ C^½ θ now). dθ_r/dt = 0 has at most one root, e^{(λ1−λ2)t*} = −a2 λ2/(a1 λ1), i.e.
+        t* = ln(−a2 λ2/(a1 λ1))/(λ1 − λ2); the peak is the largest of θ_r(0), θ_r(t*) (if t* > 0) and
+        the limit t → ∞ (a1 if λ1 = 0, i.e. no cooling to ambient; else 0). θ_r is monotone on
+        [0, t_peak], so the fuse time is found there by bisection to FUSE_TIME_TOLERANCE_S.
+        """
+        t_amb = self.p["ambient_temperature"]
+        y0, y1 = self._modal()
+        l0, l1 = self._lam
+        a0, a1 = self._q[1][0] * y0 / self._sqrt_c[1], self._q[1][1] * y1 / self._sqrt_c[1]
+
+        def theta(t: float) -> float:
+            return a0 * math.exp(l0 * t) + a1 * math.exp(l1 * t)
+
+        best_t, best = 0.0, theta(0.0)
+        d0, d1 = a0 * l0, a1 * l1                    # dθ_r/dt = d0 e^{λ1 t} + d1 e^{λ2 t}
+        if d0 != 0.0 and l0 != l1:
+            ratio = -d1 / d0
+            if ratio > 0.0:
+                t_star = math.log(ratio) / (l0 - l1)
+                if t_star > 0.0 and theta(t_star) > best:
+                    best_t, best = t_star, theta(t_star)
+        limit = a0 if l0 == 0.0 else 0.0
+        if limit > best:
+            best_t, best = math.inf, limit
+        peak_k = t_amb + best
+        theta_fuse = self.p["fuse_temperature"] - t_amb
+        if self.fuse_plug_blown or theta(0.0) >= theta_fuse:
+            fuse_t = 0.0
+        elif best < theta_fuse:
+            fuse_t = math.inf
+        else:
+            lo, hi = 0.0, best_t
+            if math.isinf(hi):
+                hi = 1.0
+                while theta(hi) < theta_fuse:
+                    lo, hi = hi, 2.0 * hi
+            while hi - lo > FUSE_TIME_TOLERANCE_S:
+                mid = 0.5 * (lo + hi)
+                lo, hi = (mid, hi) if theta(mid) < theta_fuse else (lo, mid)
+            fuse_t = hi
+        return CooldownForecast(peak_k, best_t, fuse_t)

@@ -1,4 +1,4 @@
-"""Tyre models (kind ``tyre``): brush / elastic string, LuGre, Pacejka Magic Formula.
+"""Tyre models (kind ``tyre``): brush / elastic string, LuGre, Pacejka Magic Formula, JSBSim-mimic Coulomb.
 
 Axes and signs (wheel axes, SI units)
 -------------------------------------
@@ -389,3 +389,74 @@ class PacejkaTyre(_TyreBase):
     def friction_bound(self, fz, vx, vy, omega, radius) -> float:
         """mu_scale·max(μ_x, μ_y)·fz, N (|sin| ≤ 1, 0 ≤ G ≤ 1; each component separately)."""
         return self.p["mu_scale"] * max(self.p["mu_x"], self.p["mu_y"]) * max(fz, 0.0)
+
+
+def jsbsim_side_coefficient(alpha_deg: float, b: float, c: float, d: float, e: float) -> float:
+    """JSBSim's FGLGear side-force coefficient D sin(C atan(Bα − E(Bα − atan Bα))), α in degrees."""
+    return magic_formula(alpha_deg, b, c, d, e)
+
+
+@register("tyre", "coulomb")
+class CoulombTyre(_TyreBase):
+    """Regularised Coulomb tyre that mimics JSBSim's own BOGEY friction law (FGLGear, 1.3.3).
+
+    Static (no states). With v_sx = ωR − vx (slip velocity, < 0 braking) and α_deg = α·180/π:
+
+        fx = μ·fz·sat(v_sx/v_ε),   μ = mu_scale·μ_s,   sat(x) = clip(x, −1, 1)
+        fy = −fz·D·sin(C·atan(B·α_deg − E·(B·α_deg − atan(B·α_deg)))),   D = mu_scale·μ_s
+        mz = 0
+
+    i.e. fx = −μ_s·fz·sat((vx − ωR)/v_ε): a force opposing the sliding of the tread over the ground,
+    saturated at μ_s·fz once the slip velocity exceeds v_ε (``slip_velocity``). A locked wheel
+    (ω = 0, vx ≥ v_ε) gives exactly fx = −μ_s·fz: JSBSim's brake law μ_b = μ_roll + cmd·(μ_s − μ_roll)
+    at full command (the rolling part is our wheel's rolling resistance torque, c_rr = μ_roll: free
+    rolling in a wheel station settles where fx = −c_rr·fz, JSBSim's unbraked μ_b = μ_roll).
+    Side force: JSBSim's Pacejka-type formula with its hard-coded B = 0.06 /deg, C = 2.8, E = 1.03 and
+    Peak D = static friction coefficient (SetstaticFCoeff sets Peak = static_friction). JSBSim uses
+    WheelSlip = −atan2(vy, |vx|) in degrees and applies the coefficient against the lateral motion;
+    here α = atan2(vy, max(|vx|, v_min)) (this module's convention, vy > 0 → fy < 0), so
+    dfy/dα_deg = −B·C·D·fz at α = 0. As in JSBSim the two directions are independent (no friction
+    circle; JSBSim's dynamic_friction is used only for STRUCTURE contacts, not for BOGEYs), and
+    there is no self-aligning moment. JSBSim has no wheel dynamics; the wheel station supplies ω here.
+    """
+
+    n_states = 0
+    PARAMETERS = {
+        "mu_static": "1",
+        "slip_velocity": "m/s",
+        "side_stiffness_factor": "1/deg",
+        "side_shape_factor": "1",
+        "side_curvature_factor": "1",
+        **_COMMON,
+    }
+    POSITIVE = ("mu_static", "slip_velocity", "side_stiffness_factor", "side_shape_factor")
+
+    def __init__(self, parameters: Mapping[str, float]):
+        super().__init__(parameters)
+        if not math.isfinite(self.p["side_curvature_factor"]):
+            raise ComponentError(
+                f"tyre model 'coulomb': parameter 'side_curvature_factor' = {self.p['side_curvature_factor']!r}; "
+                "must be finite")
+
+    def coefficients_y(self) -> tuple[float, float, float, float]:
+        """(B /deg, C, D, E) of the JSBSim side-force formula, per unit load."""
+        p = self.p
+        return (p["side_stiffness_factor"], p["side_shape_factor"], p["mu_scale"] * p["mu_static"],
+                p["side_curvature_factor"])
+
+    def derivative(self, state, fz, vx, vy, omega, radius) -> np.ndarray:
+        return np.zeros(0)
+
+    def evaluate(self, state, fz, vx, vy, omega, radius) -> TyreOutput:
+        p = self.p
+        fz = max(fz, 0.0)
+        mu = p["mu_scale"] * p["mu_static"]
+        sat = min(max((omega * radius - vx) / p["slip_velocity"], -1.0), 1.0)
+        fx = mu * fz * sat
+        alpha = slip_angle(vx, vy, p["v_min"])
+        fy = -fz * jsbsim_side_coefficient(math.degrees(alpha), *self.coefficients_y())
+        return fx, fy, 0.0, slip_ratio(vx, omega, radius, p["v_min"]), alpha
+
+    def friction_bound(self, fz, vx, vy, omega, radius) -> float:
+        """mu_scale·μ_s·fz, N (each component separately: |sat| ≤ 1, |sin| ≤ 1)."""
+        return self.p["mu_scale"] * self.p["mu_static"] * max(fz, 0.0)

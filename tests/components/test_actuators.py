@@ -63,7 +63,7 @@ def test_ema_steady_force_from_motor_gear_screw():
             * 2 * math.pi / v["screw_lead"]
         f = run(build("actuator", "ema"), i, 0.6)[-1]
         assert f == pytest.approx(expected, rel=1e-4)
-    assert 65e3 < expected < 75e3   # the brake design point (docs): ~70 kN -> ~33 kN·m
+    assert 95e3 < expected < 105e3   # the brake design point (docs): ~100 kN -> ~47 kN·m
 
 
 def test_eha_steady_pressure_from_motor_torque():
@@ -165,7 +165,7 @@ def test_hydraulic_time_constant_matches_linearised_valve():
     assert t_fraction(p, p0, p_final, dt) == pytest.approx(c / k_pq, rel=0.10)
 
 
-@pytest.mark.parametrize("variant, lo, hi", [("ema", 0.01, 0.1), ("eha", 0.05, 0.15), ("hydraulic", 0.03, 0.08)])
+@pytest.mark.parametrize("variant, lo, hi", [("ema", 0.06, 0.14), ("eha", 0.11, 0.20), ("hydraulic", 0.03, 0.08)])
 def test_full_step_from_released_within_documented_range(variant, lo, hi):
     act = build("actuator", variant)
     dt = 1e-3

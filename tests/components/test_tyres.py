@@ -10,10 +10,12 @@ from hypothesis import given, settings, strategies as st
 from gear_plugin.components import ComponentError, build, load_variant
 from gear_plugin.components.base import model_class
 from gear_plugin.components.tyres import Tyre
+from gear_plugin.components.wheel import WheelStation
 
 R = 0.56
 FZ = 180e3
-TYRE_VARIANTS = ["brush_dry", "brush_wet", "lugre_dry", "lugre_wet", "lugre_lumped_dry", "pacejka_dry", "pacejka_wet"]
+TYRE_VARIANTS = ["brush_dry", "brush_wet", "lugre_dry", "lugre_wet", "lugre_lumped_dry", "pacejka_dry", "pacejka_wet",
+                 "coulomb_dry", "coulomb_wet"]
 DRY_TYRES = ["brush_dry", "lugre_dry", "pacejka_dry"]
 
 
@@ -284,3 +286,99 @@ def test_forces_bounded_for_any_reachable_state(variant, fz, vx, vy, omega, sx, 
     bound = tyre.friction_bound(fz, vx, vy, omega, R)
     assert all(math.isfinite(v) for v in out)
     assert math.hypot(out[0], out[1]) <= bound * (1 + 1e-12) + 1e-9
+
+
+# --- coulomb: JSBSim's own BOGEY law (FGLGear 1.3.3) ------------------------------------------------
+
+JSBSIM_B, JSBSIM_C, JSBSIM_E = 0.06, 2.8, 1.03     # FGLGear hard-coded side-force factors (α in degrees)
+JSBSIM_STATIC, JSBSIM_ROLLING = 0.8, 0.02          # aircraft/gp_a320/gp_a320.xml, main BOGEYs
+
+
+def jsbsim_side_mu(alpha_deg: float, peak: float) -> float:
+    """FGLGear::ComputeSideForceCoefficient, written out here: D sin(C atan(Bx − E(Bx − atan Bx)))."""
+    bx = JSBSIM_B * alpha_deg
+    return peak * math.sin(JSBSIM_C * math.atan(bx - JSBSIM_E * (bx - math.atan(bx))))
+
+
+def test_coulomb_variants_carry_jsbsim_values():
+    for variant, scale in (("coulomb_dry", 1.0), ("coulomb_wet", 0.5)):
+        p = build("tyre", variant).p
+        assert (p["mu_static"], p["side_stiffness_factor"], p["side_shape_factor"], p["side_curvature_factor"]) == (
+            JSBSIM_STATIC, JSBSIM_B, JSBSIM_C, JSBSIM_E)
+        assert p["mu_scale"] == scale
+    assert build("tyre", "coulomb_dry").p["slip_velocity"] == 0.05
+    assert load_variant("wheel", "a320_main").values()["rolling_resistance"] == JSBSIM_ROLLING
+
+
+@pytest.mark.parametrize("variant, mu", [("coulomb_dry", 0.8), ("coulomb_wet", 0.4)])
+@pytest.mark.parametrize("vx", [0.06, 5.0, 50.0, 90.0])
+def test_coulomb_locked_wheel_is_exactly_mu_static(variant, mu, vx):
+    """JSBSim at full brake command: μ_b = μ_roll + 1·(μ_s − μ_roll) = μ_s, on the normal load."""
+    tyre = build("tyre", variant)
+    fx, fy, mz, slip, _ = tyre.evaluate([], FZ, vx, 0.0, 0.0, R)
+    assert fx == -mu * FZ and fy == 0.0 and mz == 0.0
+    assert slip == -1.0 or vx < tyre.p["v_min"]
+
+
+def test_coulomb_free_rolling_and_regularisation():
+    tyre = build("tyre", "coulomb_dry")
+    p = tyre.p
+    vx = 50.0
+    assert abs(tyre.evaluate([], FZ, vx, 0.0, vx / R, R)[0]) <= 1e-9 * FZ
+    for vs in (-0.04, -0.01, 0.01, 0.03):               # inside v_ε: linear in the slip velocity
+        w = (vx + vs) / R
+        assert tyre.evaluate([], FZ, vx, 0.0, w, R)[0] == pytest.approx(
+            p["mu_static"] * FZ * (w * R - vx) / p["slip_velocity"], rel=1e-9)
+    assert tyre.evaluate([], FZ, vx, 0.0, (vx + 0.2) / R, R)[0] == pytest.approx(p["mu_static"] * FZ)
+    wide = build("tyre", "coulomb_dry", {"slip_velocity": 0.5})
+    assert wide.evaluate([], FZ, vx, 0.0, (vx - 0.25) / R, R)[0] == pytest.approx(-0.5 * p["mu_static"] * FZ)
+
+
+def test_coulomb_small_slip_angle_slope_is_minus_bcd_per_degree():
+    """Our convention α = atan2(vy, vx) > 0 for vy > 0, fy opposes vy: dfy/dα_deg = −B·C·D·fz at α = 0."""
+    for variant in ("coulomb_dry", "coulomb_wet"):
+        tyre = build("tyre", variant)
+        d = tyre.p["mu_scale"] * tyre.p["mu_static"]
+        vx, da = 50.0, 1e-4                               # degrees
+        fy = [tyre.evaluate([], FZ, vx, vx * math.tan(math.radians(a)), vx / R, R)[1] for a in (-da, da)]
+        slope = (fy[1] - fy[0]) / (2 * da)
+        assert slope == pytest.approx(-JSBSIM_B * JSBSIM_C * d * FZ, rel=1e-6)
+        assert slope < 0.0
+
+
+@pytest.mark.parametrize("alpha_deg", [-20.0, -3.0, 1.0, 5.0, 10.0, 30.0, 60.0])
+def test_coulomb_side_force_is_jsbsims_formula(alpha_deg):
+    """JSBSim: WheelSlip = −atan2(vy, |vx|) deg, force against the lateral motion; here fy = −μ_y(α)·fz."""
+    tyre = build("tyre", "coulomb_dry")
+    vx = 40.0
+    vy = vx * math.tan(math.radians(alpha_deg))
+    fx, fy, mz, _, alpha = tyre.evaluate([], FZ, vx, vy, vx / R, R)
+    assert math.degrees(alpha) == pytest.approx(alpha_deg, rel=1e-12)
+    assert fy == pytest.approx(-jsbsim_side_mu(alpha_deg, JSBSIM_STATIC) * FZ, rel=1e-12)
+    assert math.copysign(1.0, fy) == -math.copysign(1.0, vy) and abs(fx) < 1e-6 * FZ and mz == 0.0
+
+
+def test_coulomb_in_a_wheel_station_reproduces_jsbsim_at_zero_and_full_command():
+    """Unbraked: free rolling settles at fx = −c_rr·fz (JSBSim μ_b = μ_roll). Full demand with the
+    jsbsim_mimic brake: the wheel locks and fx = −μ_s·fz exactly (JSBSim μ_b = μ_s)."""
+    vx, dt = 50.0, 1.0 / 120.0
+    free = WheelStation(build("tyre", "coulomb_dry"), build("wheel", "a320_main"))
+    free.reset(vx / R)
+    for _ in range(240):
+        fx, _, _ = free.step(FZ, vx, 0.0, 0.0, vx, dt, 10)
+    assert fx == pytest.approx(-JSBSIM_ROLLING * FZ, rel=1e-6)
+    braked = WheelStation(build("tyre", "coulomb_dry"), build("wheel", "a320_main"), build("brake", "jsbsim_mimic"),
+                          build("actuator", "eha"))
+    braked.reset(vx / R)
+    i_max = braked.actuator.max_current_a
+    for _ in range(120):
+        braked.step(FZ, vx, 0.0, i_max, vx, dt, 10)
+    fx, fy, _ = braked.step(FZ, vx, 0.0, i_max, vx, dt, 10)
+    assert braked.omega == 0.0 and braked.fx == -JSBSIM_STATIC * FZ and braked.fy == 0.0   # at the step end
+    assert fx == pytest.approx(-JSBSIM_STATIC * FZ, rel=1e-12) and fy == 0.0               # mean over dt
+    assert braked.brake.torque_capacity(braked.clamp_force) > JSBSIM_STATIC * 4e5 * R   # locks up to 400 kN
+
+
+def test_coulomb_bad_parameter_is_a_clear_error():
+    with pytest.raises(ComponentError, match="slip_velocity"):
+        build("tyre", "coulomb_dry", {"slip_velocity": 0.0})
