@@ -1,4 +1,5 @@
-"""Command line: ``gear-plugin run FILE --out DIR [--set key=value ...]`` and ``gear-plugin fields``.
+"""Command line: ``gear-plugin run FILE --out DIR [--set key=value ...]``, ``gear-plugin fields`` and
+``gear-plugin export-fmu VARIANT --out FILE.fmu``.
 
 User errors (bad scenario, missing aircraft, bad component variant) print one line and exit 2.
 """
@@ -56,6 +57,14 @@ def _cmd_fields(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_export_fmu(args: argparse.Namespace) -> int:
+    from gear_plugin.fmi.export import export_fmu
+
+    out = export_fmu(args.variant, args.out, mapping=None if args.no_mapping else "auto")
+    print(f"wrote {out}" + ("" if args.no_mapping else f" and its mapping {out.with_suffix('.toml')}"))
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="gear-plugin", description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True)
@@ -76,6 +85,12 @@ def build_parser() -> argparse.ArgumentParser:
     rep.set_defaults(func=_cmd_report)
     fields = sub.add_parser("fields", help="print every scenario field with unit and allowed range")
     fields.set_defaults(func=_cmd_fields)
+    export = sub.add_parser("export-fmu", help="package a component variant as an FMI 2.0 co-simulation FMU")
+    export.add_argument("variant", help="kind/variant or variant, e.g. actuator/eha or ema")
+    export.add_argument("--out", required=True, help="FMU file to write (.fmu)")
+    export.add_argument("--no-mapping", action="store_true",
+                        help="do not write the mapping file FILE.toml that imports the FMU back")
+    export.set_defaults(func=_cmd_export_fmu)
     return parser
 
 

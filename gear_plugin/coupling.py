@@ -28,6 +28,7 @@ from gear_plugin import units
 from gear_plugin.components.base import build
 from gear_plugin.components.wheel import WheelStation
 from gear_plugin.errors import SimulationError as DivergenceError
+from gear_plugin.fmi import build_fmu_component, is_fmu_variant
 from gear_plugin.fdm.model import AircraftModel, slug
 from gear_plugin.gear_system import GearSystem, UnitSpec, load_gear_system
 from gear_plugin.scenario import Scenario
@@ -60,17 +61,20 @@ def _variant(sc: Scenario, unit: UnitSpec, kind: str) -> str | None:
     if value is None and (kind == "tyre" or (braked_kind and unit.brake is not None)):
         value = getattr(sc.gear, kind)  # scenario-wide: every unit, brake chain only on braked units
     value = value if value is not None else getattr(unit, kind)
-    if kind == "tyre":
+    if kind == "tyre" and not is_fmu_variant(value):
         value = f"{value}_{sc.runway.surface}"
     return value
 
 
-def _component(sc: Scenario, unit: UnitSpec, kind: str):
+def _component(sc: Scenario, unit: UnitSpec, kind: str, name: str | None = None):
     variant = _variant(sc, unit, kind)
     if variant is None:
         return None
     over = sc.gear.units.get(unit.contact)
-    return build(kind, variant, over.parameters.get(kind) if over else None)
+    overrides = over.parameters.get(kind) if over else None
+    if is_fmu_variant(variant):  # FMI hook: "fmu:<mapping.toml>" fills the slot with an FMU (gear_plugin/fmi)
+        return build_fmu_component(kind, variant, overrides, instance_name=name and f"{name}_{kind}")
+    return build(kind, variant, overrides)
 
 
 class DetailedGear:
@@ -82,6 +86,7 @@ class DetailedGear:
         self.sc = scenario
         self.system: GearSystem | None = None
         self.wheels: list[Wheel] = []
+        self._closeable: list = []   # components holding resources (FMU instances), freed by close()
 
     # -- generated aircraft copy ------------------------------------------------------------------
     def edits(self):
@@ -131,13 +136,22 @@ class DetailedGear:
         self._at_onset: dict[str, float] | None = None
         for unit in self.system.units:
             for k, offset in enumerate(unit.wheel_offsets_m()):
-                station = WheelStation(_component(self.sc, unit, "tyre"), _component(self.sc, unit, "wheel"),
-                                       _component(self.sc, unit, "brake"), _component(self.sc, unit, "actuator"),
-                                       _component(self.sc, unit, "antiskid"))
-                steering = _component(self.sc, unit, "steering")
+                name = f"{slug(unit.contact)}_{k}"
+                station = WheelStation(*(self._part(unit, kind, name)
+                                         for kind in ("tyre", "wheel", "brake", "actuator", "antiskid")))
+                steering = self._part(unit, "steering", name)
                 self.wheels.append(Wheel(f"{slug(unit.contact)}_{k}", unit, index[unit.contact],
                                          offset / units.INCH, station, steering))
         self._bind(p)
+        self._channel_keys = [(f"{w.name}_{q}" + (f"_{RECORD_UNITS[q]}" if RECORD_UNITS[q] else ""), w.station, q)
+                              for w in self.wheels for q in RECORDED]
+
+    def _part(self, unit: UnitSpec, kind: str, name: str):
+        """Build one component of wheel ``name``; remember those with a close() (FMU instances)."""
+        comp = _component(self.sc, unit, kind, name)
+        if hasattr(comp, "close"):
+            self._closeable.append(comp)
+        return comp
 
     def _bind(self, p) -> None:
         self._body = [p.node(f"velocities/{n}") for n in ("u-fps", "v-fps", "w-fps", "p-rad_sec", "q-rad_sec", "r-rad_sec")]
@@ -215,12 +229,7 @@ class DetailedGear:
 
     # -- records ------------------------------------------------------------------------------------
     def channels(self) -> dict[str, float]:
-        row = {}
-        for w in self.wheels:
-            st = w.station
-            for q in RECORDED:
-                row[f"{w.name}_{q}" + (f"_{RECORD_UNITS[q]}" if RECORD_UNITS[q] else "")] = getattr(st, q)
-        return row
+        return {key: getattr(station, q) for key, station, q in self._channel_keys}
 
     def summary(self) -> dict:
         braked = [w for w in self.wheels if w.station.brake is not None]
@@ -257,7 +266,9 @@ class DetailedGear:
         return out
 
     def close(self) -> None:
-        pass
+        """Free the FMU instances (also after a failed run or a failed attach); idempotent."""
+        while self._closeable:
+            self._closeable.pop().close()
 
 
 def _body_to_ned(phi: float, theta: float, psi: float) -> list[list[float]]:
