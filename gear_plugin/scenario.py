@@ -35,7 +35,10 @@ class AircraftSection(_Section):
 
 class EnginesSection(_Section):
     thrust_max_n: float = Field(111_000.0, gt=0, le=1.0e6, description="maximum thrust per engine, N (paper: 111 kN)")
-    spool_down_tau_s: float = Field(1.5, gt=0, le=30, description="first-order spool-down time constant after cut-off, s")
+    spool_down_tau_s: list[float] = Field(
+        [1.5, 1.5], min_length=2, max_length=2,
+        description="first-order spool-down time constant after cut-off of [left, right] engine, s (> 0; estimate, docs/aircraft.md)",
+    )
     cut_times_s: list[float] = Field(
         [26.0, 26.0], min_length=2, max_length=2,
         description="cut-off time of [left, right] engine after brake release, s (≥ 0)",
@@ -48,6 +51,13 @@ class EnginesSection(_Section):
     def _non_negative(cls, v: list[float]) -> list[float]:
         if any(t < 0 for t in v):
             raise ValueError("cut-off times must be ≥ 0 s")
+        return v
+
+    @field_validator("spool_down_tau_s")
+    @classmethod
+    def _positive(cls, v: list[float]) -> list[float]:
+        if any(not 0 < t <= 30 for t in v):
+            raise ValueError("spool-down time constants must be in (0, 30] s")
         return v
 
 

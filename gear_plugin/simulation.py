@@ -75,7 +75,8 @@ class Simulation:
         self._ny = p.node("accelerations/Ny")
         self._cgx, self._cgy = p.node("inertia/cg-x-in"), p.node("inertia/cg-y-in")
         self._gears = [
-            (slug(c.name), p.node(f"gear/unit[{c.index}]/x-position"), p.node(f"gear/unit[{c.index}]/y-position"))
+            (f"along_{slug(c.name)}_m", f"cross_{slug(c.name)}_m",
+             p.node(f"gear/unit[{c.index}]/x-position"), p.node(f"gear/unit[{c.index}]/y-position"))
             for c in self.aircraft.bogeys()
         ]
         self.left_main = slug(self.aircraft.left_main().name)
@@ -91,11 +92,10 @@ class Simulation:
         along, cross = rwy.along_cross(n, e)
         row = {"along_cg_m": along, "cross_cg_m": cross}
         cgx, cgy = self._cgx.get_double_value(), self._cgy.get_double_value()
-        for name, gx, gy in self._gears:
+        for along_key, cross_key, gx, gy in self._gears:
             dx = -(gx.get_double_value() - cgx) * units.INCH  # body x forward, structural x aft
             dy = (gy.get_double_value() - cgy) * units.INCH
-            a, x = rwy.along_cross(n + dx * c - dy * s, e + dx * s + dy * c)
-            row[f"along_{name}_m"], row[f"cross_{name}_m"] = a, x
+            row[along_key], row[cross_key] = rwy.along_cross(n + dx * c - dy * s, e + dx * s + dy * c)
         row["ground_speed_mps"] = units.ft_to_m(self._vg.get_double_value())
         row["heading_deg"] = math.degrees(psi) % 360.0
         row["lateral_accel_cg_mps2"] = self._ny.get_double_value() * units.G0

@@ -118,3 +118,15 @@ def test_divergence_guard_names_wheel_quantity_time(omega, fz, message):
 def test_nan_parameter_override_is_a_clear_error():
     with pytest.raises(ComponentError, match="override 'inertia' = nan; expected a finite number"):
         _run(CALM, *DETAILED, *SHORT, "gear.units.LEFT_MAIN.parameters.wheel.inertia=nan")
+
+
+def test_detailed_gear_mimicking_jsbsims_law_matches_jsbsim_mode():
+    """Coulomb tyre (μ_static on a locked wheel, JSBSim's side-force curve), a brake that always locks
+    the wheel at full demand, no antiskid: JSBSim's own brake law, through our whole coupling."""
+    native = _run(CALM)
+    mimic = _run(CALM, *DETAILED, "gear.tyre=coulomb", "gear.brake=jsbsim_mimic", "gear.antiskid=none")
+    a, b = (r.summary["accelerate_stop_distance_m"] for r in (native, mimic))
+    assert abs(b - a) / a < 0.01, f"jsbsim mode {a:.1f} m vs detailed mimic {b:.1f} m"
+    va, vb = (r.summary["v1_mps"] for r in (native, mimic))
+    # JSBSim has no wheel spin: our six wheels add ΣI/R² ≈ 0.43 t of rotating mass (−0.3 % on V1)
+    assert vb < va and vb == pytest.approx(va, rel=0.01)

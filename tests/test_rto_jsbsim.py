@@ -102,7 +102,7 @@ def hand_rto(m, t_cut, tau, thrust, f_drop, v_stop):
 
 def test_jsbsim_mode_matches_hand_calculation(calm):
     sc, s = calm.scenario, calm.summary
-    hand = hand_rto(sc.aircraft.mass_kg, sc.engines.cut_times_s[0], sc.engines.spool_down_tau_s,
+    hand = hand_rto(sc.aircraft.mass_kg, sc.engines.cut_times_s[0], sc.engines.spool_down_tau_s[0],
                     sc.engines.thrust_max_n, sc.autobrake.thrust_drop_fraction, sc.simulation.stop_speed_mps)
     ts = calm.timeseries
     x_cut = float(np.interp(sc.engines.cut_times_s[0], ts["time_s"], ts["along_cg_m"]))

@@ -31,11 +31,11 @@ class AutomatonEngines:
         """Write thrust, spool-down, options and the cut-off times (relative to brake release)."""
         p = self.props
         p.set("gp/engine/thrust-max-lbf", units.n_to_lbf(engines.thrust_max_n))
-        p.set("gp/engine/spool-tau-s", engines.spool_down_tau_s)
         p.set("gp/reverser/enabled", float(engines.reverser))
         p.set("gp/spoilers/enabled", float(engines.spoilers))
-        for side, cut in zip(SIDES, engines.cut_times_s):
+        for side, cut, tau in zip(SIDES, engines.cut_times_s, engines.spool_down_tau_s):
             p.set(f"gp/engine-{side}/cutoff-time-s", release_time_s + cut)
+            p.set(f"gp/engine-{side}/spool-tau-s", tau)
 
     def thrust_n(self) -> tuple[float, float]:
         return tuple(units.lbf_to_n(n.get_double_value()) for n in self._thrust)

@@ -1,0 +1,120 @@
+"""Benchmark: the detailed gear against JSBSim's own gear on the nominal EHA rejected take-off.
+
+    python bench/rto_speed.py [--repeats 3] [--out bench/results]
+
+In one process it alternates gear modes ``detailed`` and ``jsbsim`` (same JSBSim rate, each to full
+stop), then prints per mode the median wall time, simulated seconds, real-time factor, µs per JSBSim
+step and the ratio detailed / jsbsim; the one-off start-up cost (model load + initial condition +
+trim); the whole-process time of ``gear-plugin run``; a profile of the detailed step (JSBSim step,
+state read + records, wheel update); and the peak resident memory. Figures go to rto_speed.json.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import resource
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+from gear_plugin import load_scenario
+from gear_plugin.paths import data_dir
+from gear_plugin.simulation import Simulation
+
+SCENARIO = data_dir("scenarios") / "paper" / "rto_eha.toml"
+
+
+def timed_run(mode: str, profile: bool = False) -> dict:
+    """Build (timed as start-up) and run one RTO (timed as run); optionally profile the step."""
+    t0 = time.perf_counter()
+    sim = Simulation(load_scenario(SCENARIO, [f"gear.model={mode}"]))
+    t1 = time.perf_counter()
+    parts = {"jsbsim_step": 0.0, "wheel_update": 0.0}
+    if profile:
+        _instrument(sim, parts)
+    try:
+        result = sim.run(progress=False)
+    finally:
+        sim.close()
+    t2 = time.perf_counter()
+    steps = len(result.timeseries["time_s"])
+    return {"startup_s": t1 - t0, "wall_s": t2 - t1, "sim_s": float(result.timeseries["time_s"][-1]),
+            "steps": steps, "parts_s": parts, "asd_m": result.summary["accelerate_stop_distance_m"]}
+
+
+def _instrument(sim: Simulation, parts: dict) -> None:
+    """Wrap fdm.run and the gear update with timers (the rest of the step is state I/O and records)."""
+    fdm, gear = sim.aircraft.fdm, sim.gear
+    run, apply = fdm.run, gear.apply
+
+    class TimedFdm:
+        def __getattr__(self, name):
+            return getattr(fdm, name)
+
+        def run(self):
+            t = time.perf_counter()
+            run()
+            parts["jsbsim_step"] += time.perf_counter() - t
+
+    def timed_apply(*args):
+        t = time.perf_counter()
+        apply(*args)
+        parts["wheel_update"] += time.perf_counter() - t
+
+    sim.aircraft.fdm = TimedFdm()
+    gear.apply = timed_apply
+
+
+def process_time() -> float:
+    with tempfile.TemporaryDirectory() as out:
+        t = time.perf_counter()
+        subprocess.run([sys.executable, "-m", "gear_plugin.cli", "run", str(SCENARIO), "--out", out],
+                       check=True, capture_output=True)
+        return time.perf_counter() - t
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--out", default=str(Path(__file__).parent / "results"))
+    args = ap.parse_args()
+    timed_run("detailed")  # warm-up: imports, caches
+    runs: dict[str, list[dict]] = {"detailed": [], "jsbsim": []}
+    for _ in range(args.repeats):
+        for mode in runs:
+            runs[mode].append(timed_run(mode))
+    figures = {}
+    for mode, rs in runs.items():
+        wall = statistics.median(r["wall_s"] for r in rs)
+        sim_s, steps = rs[0]["sim_s"], rs[0]["steps"]
+        figures[mode] = {"median_wall_s": wall, "simulated_s": sim_s, "real_time_factor": sim_s / wall,
+                         "us_per_step": 1e6 * wall / steps, "startup_s": statistics.median(r["startup_s"] for r in rs),
+                         "asd_m": rs[0]["asd_m"]}
+    figures["ratio_detailed_over_jsbsim_per_sim_s"] = (
+        figures["detailed"]["median_wall_s"] / figures["detailed"]["simulated_s"]
+    ) / (figures["jsbsim"]["median_wall_s"] / figures["jsbsim"]["simulated_s"])
+    prof = timed_run("detailed", profile=True)
+    rest = prof["wall_s"] - sum(prof["parts_s"].values())
+    figures["detailed_profile_us_per_step"] = {k: 1e6 * v / prof["steps"] for k, v in
+                                               {**prof["parts_s"], "state_io_and_records": rest}.items()}
+    figures["gear_plugin_run_process_s"] = process_time()
+    figures["peak_rss_mb"] = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
+    for mode in ("detailed", "jsbsim"):
+        f = figures[mode]
+        print(f"{mode:9s} wall {f['median_wall_s']:.3f} s for {f['simulated_s']:.1f} s simulated: "
+              f"RTF {f['real_time_factor']:.1f}, {f['us_per_step']:.1f} µs/step, start-up {f['startup_s']:.3f} s")
+    print(f"ratio detailed / jsbsim per simulated second: {figures['ratio_detailed_over_jsbsim_per_sim_s']:.2f}")
+    print("detailed step profile (µs/step): " + ", ".join(
+        f"{k} {v:.1f}" for k, v in figures["detailed_profile_us_per_step"].items()))
+    print(f"gear-plugin run, whole process: {figures['gear_plugin_run_process_s']:.2f} s; "
+          f"peak RSS {figures['peak_rss_mb']:.0f} MB")
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "rto_speed.json").write_text(json.dumps(figures, indent=2))
+
+
+if __name__ == "__main__":
+    main()
