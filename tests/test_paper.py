@@ -1,0 +1,111 @@
+"""Regression tests on the paper's six rejected take-offs (scenarios/paper/).
+
+(a) every FAR check is recomputed independently from the run's own time series, and flips where
+it must (4000 ft runway fails the ASD check, 10 000 ft passes); (b) the paper's qualitative findings
+as relations between runs, with the relation we actually see where honest parameters differ from the
+paper (docs/paper_results.md explains each). Failure messages name the runs and the numbers.
+"""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from gear_plugin import run_scenario
+from gear_plugin.checks import MIN_MEAN_DECEL_MPS2
+from gear_plugin.paths import data_dir
+
+PAPER = data_dir("scenarios") / "paper"
+CASES = ("rto_ema", "rto_eha", "rto_worn_brake", "rto_worn_brake_rudder", "rto_engine_asym", "rto_engine_asym_rudder")
+FT = 0.3048
+
+
+@pytest.fixture(scope="module")
+def runs():
+    return {c: run_scenario(PAPER / f"{c}.toml", progress=False, plots=False) for c in CASES}
+
+
+def _check(result, name):
+    return next(c for c in result.summary["checks"] if c["name"] == name)
+
+
+@pytest.mark.parametrize("case", CASES)
+def test_far_checks_recomputed_from_timeseries(runs, case):
+    r = runs[case]
+    ts, s, sc = r.timeseries, r.summary, r.scenario
+    t, v = ts["time_s"], ts["ground_speed_mps"]
+    assert s["stopped"] and v[-1] < sc.simulation.stop_speed_mps
+    # FAR 25.109(a): distance brake release -> stop, + 2 s at the speed of the first action
+    t_first = min(min(sc.engines.cut_times_s), s["brake_onset_time_s"])
+    far = (ts["along_cg_m"][-1] - ts["along_cg_m"][0]) + 2.0 * np.interp(t_first, t, v)
+    asd = _check(r, "accelerate_stop_distance")
+    assert asd["value"] == pytest.approx(far, rel=1e-9) and asd["passed"] == (far <= sc.runway.length_m)
+    # mean deceleration from speeds and times
+    t_on = s["brake_onset_time_s"]
+    decel = (np.interp(t_on, t, v) - v[-1]) / (t[-1] - t_on)
+    md = _check(r, "mean_deceleration")
+    assert md["value"] == pytest.approx(decel, rel=1e-9) and md["passed"] == (decel >= 6 * FT)
+    assert MIN_MEAN_DECEL_MPS2 == pytest.approx(6 * FT)
+    # every gear against the runway edges
+    worst = max(np.max(np.abs(ts[k])) for k in ts if k.startswith("cross_") and k != "cross_cg_m")
+    lat = _check(r, "lateral_excursion")
+    assert lat["value"] == pytest.approx(worst) and lat["passed"] == (worst <= sc.runway.width_m / 2)
+    # brake energy = ∫ T_b |ω| dt per brake
+    for wheel, energy in s["brake_energy_j"].items():
+        work = np.trapezoid(ts[f"{wheel}_brake_torque_nm"] * np.abs(ts[f"{wheel}_omega_radps"]), t)
+        assert energy == pytest.approx(work, rel=0.02), wheel
+        chk = _check(r, f"brake_energy_{wheel}")
+        assert chk["passed"] == (energy <= chk["limit"])
+
+
+@pytest.mark.parametrize("length_ft, passes", [(4000.0, False), (10000.0, True)])
+def test_asd_check_flips_with_runway_length(length_ft, passes):
+    r = run_scenario(PAPER / "rto_eha.toml", overrides=[f"runway.length_m={length_ft * FT}"], progress=False, plots=False)
+    assert _check(r, "accelerate_stop_distance")["passed"] is passes, r.summary["far_asd_m"]
+
+
+def _fig(runs, *cases, key):
+    return ", ".join(f"{c} {runs[c].summary[key]:.2f}" for c in cases)
+
+
+def test_eha_outbrakes_ema_with_identical_current(runs):
+    """Paper: EHA marginally better than EMA. We see it in stop time and mean deceleration; the
+    along-runway distance differs by < 0.5 % (either way), because the two paths curve differently
+    off the 16°-misaligned start (docs/paper_results.md)."""
+    eha, ema = runs["rto_eha"].summary, runs["rto_ema"].summary
+    assert eha["stop_time_s"] < ema["stop_time_s"], _fig(runs, "rto_eha", "rto_ema", key="stop_time_s")
+    assert eha["mean_decel_mps2"] > ema["mean_decel_mps2"], _fig(runs, "rto_eha", "rto_ema", key="mean_decel_mps2")
+    d = eha["accelerate_stop_distance_m"] / ema["accelerate_stop_distance_m"] - 1
+    assert abs(d) < 0.005, _fig(runs, "rto_eha", "rto_ema", key="accelerate_stop_distance_m")
+
+
+@pytest.mark.parametrize("case", ["rto_worn_brake", "rto_engine_asym"])
+def test_asymmetries_barely_change_stopping_distance(runs, case):
+    """Paper: neither asymmetric braking nor asymmetric shutdown strongly affects the stopping distance."""
+    d = runs[case].summary["accelerate_stop_distance_m"] / runs["rto_eha"].summary["accelerate_stop_distance_m"] - 1
+    assert abs(d) < 0.02, _fig(runs, "rto_eha", case, key="accelerate_stop_distance_m")
+
+
+@pytest.mark.parametrize("case", ["rto_worn_brake", "rto_engine_asym"])
+def test_asymmetries_deflect_the_track(runs, case):
+    """Paper: the cross-track grows well beyond the nominal case. Here the cross-track of every paper
+    case is dominated by the 16° misalignment (≈ 0.28 × distance) and by weathervaning without pilot
+    input, so we test what we see: the asymmetry moves the final track by more than 2 m."""
+    shift = runs[case].summary["cross_track_left_main_m"] - runs["rto_eha"].summary["cross_track_left_main_m"]
+    assert abs(shift) > 2.0, _fig(runs, "rto_eha", case, key="cross_track_left_main_m")
+
+
+@pytest.mark.parametrize("case", ["rto_worn_brake", "rto_engine_asym"])
+def test_rudder_changes_cross_track(runs, case):
+    shift = runs[f"{case}_rudder"].summary["cross_track_left_main_m"] - runs[case].summary["cross_track_left_main_m"]
+    assert abs(shift) > 20.0, _fig(runs, case, f"{case}_rudder", key="cross_track_left_main_m")
+
+
+def test_shutdown_asymmetry_moves_the_track_more_than_the_worn_brake(runs):
+    """Paper: the final cross-track of the asymmetric-shutdown case is smaller than the worn-brake case.
+    We see the opposite ordering of the effects: the 0.9 s faster right spool-down gives a yaw impulse
+    of T_max·(τ_L − τ_R)·y_engine ≈ 111 kN × 0.3 s × 5.75 m, while the 5 % weaker right brakes act only
+    where braking is torque-limited rather than antiskid-limited (docs/paper_results.md)."""
+    nominal = runs["rto_eha"].summary["cross_track_left_main_m"]
+    asym = abs(runs["rto_engine_asym"].summary["cross_track_left_main_m"] - nominal)
+    worn = abs(runs["rto_worn_brake"].summary["cross_track_left_main_m"] - nominal)
+    assert asym > worn, _fig(runs, "rto_eha", "rto_worn_brake", "rto_engine_asym", key="cross_track_left_main_m")
