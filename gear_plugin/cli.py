@@ -25,7 +25,8 @@ def _cmd_run(args: argparse.Namespace) -> int:
             "braking_distance_m", "mean_decel_mps2", "cross_track_left_main_m", "runway_excursion")
     print(json.dumps({k: result.summary[k] for k in keys}, indent=2))
     for c in result.summary["checks"]:
-        print(f"{'PASS' if c['passed'] else 'FAIL'}  {c['rule']}: {c['value']} (limit {c['limit']} {c['unit']})")
+        value = "no value" if c["value"] is None else f"{c['value']:.5g}"
+        print(f"{'PASS' if c['passed'] else 'FAIL'}  {c['name']}: {value} {c['unit']} (limit {c['limit']:.5g}) — {c['rule']}")
     print(f"outputs in {args.out}")
     return 0
 
