@@ -138,6 +138,10 @@ class SimulationSection(_Section):
     rate_hz: float = Field(200.0, ge=50, le=5000, description="JSBSim integration rate, Hz")
     time_limit_s: float = Field(120.0, gt=0, le=3600, description="run ends at this time after brake release, s")
     stop_speed_mps: float = Field(0.2, gt=0, le=5, description="full stop: ground speed below this after brake onset, m/s")
+    hold_after_stop_s: float = Field(
+        0.0, ge=0, le=600,
+        description="keep simulating this long after the full stop with the brakes held (summary: drift_after_stop_m), s",
+    )
 
 
 class ChecksSection(_Section):

@@ -113,11 +113,11 @@ class Simulation:
             progress = sys.stderr.isatty()
         rows: list[dict[str, float]] = []
         first_cut = min(self.scenario.engines.cut_times_s)
-        reason = "time_limit"
+        reason, n_stop, t_end = "time_limit", None, s.time_limit_s
         bar = tqdm(total=round(s.time_limit_s), unit="s", desc=self.scenario.name, disable=not progress, leave=False)
         try:
             t = 0.0
-            while t <= s.time_limit_s:
+            while t <= t_end:
                 row = {"time_s": t, **self.state()}
                 thrust = self.engines.thrust_n()
                 row["thrust_left_n"], row["thrust_right_n"] = thrust
@@ -129,20 +129,27 @@ class Simulation:
                 if not math.isfinite(row["ground_speed_mps"]):
                     raise SimulationError(f"aircraft state diverged (ground speed NaN) at t = {t:.3f} s")
                 stopping = self.autobrake.engaged_at_s is not None or t >= first_cut
-                if stopping and row["ground_speed_mps"] < s.stop_speed_mps:
-                    reason = "stopped"
-                    break
+                if n_stop is None and stopping and row["ground_speed_mps"] < s.stop_speed_mps:
+                    reason, n_stop = "stopped", len(rows)
+                    t_end = t + s.hold_after_stop_s  # keep the brakes on: is the aircraft held at rest?
+                    if s.hold_after_stop_s == 0.0:
+                        break
                 fdm.run()
                 t = self.aircraft.time_s() - self.t0
                 bar.update(round(t) - bar.n)
         finally:
             bar.close()
         series = {k: np.array([r[k] for r in rows]) for k in rows[0]}
-        summary = summarise(self.scenario, series, reason, self.autobrake.engaged_at_s, self.left_main)
+        to_stop = {k: v[:n_stop] for k, v in series.items()} if n_stop else series
+        summary = summarise(self.scenario, to_stop, reason, self.autobrake.engaged_at_s, self.left_main)
+        if n_stop and s.hold_after_stop_s > 0.0:
+            held = np.hypot(series["along_cg_m"][n_stop - 1:] - series["along_cg_m"][n_stop - 1],
+                            series["cross_cg_m"][n_stop - 1:] - series["cross_cg_m"][n_stop - 1])
+            summary["drift_after_stop_m"] = float(np.max(held))
         summary.update(self.gear.summary())
         summary["mass_kg"] = self.aircraft.props.get("inertia/mass-slugs") * units.SLUG
         share = braked_weight_share(self.aircraft.copy.tree.getroot())
-        summary["checks"] = evaluate_checks(self.scenario, summary, series, share)
+        summary["checks"] = evaluate_checks(self.scenario, summary, to_stop, share)
         return Result(self.scenario, series, summary, reason)
 
     def close(self) -> None:

@@ -130,3 +130,9 @@ def test_detailed_gear_mimicking_jsbsims_law_matches_jsbsim_mode():
     va, vb = (r.summary["v1_mps"] for r in (native, mimic))
     # JSBSim has no wheel spin: our six wheels add ΣI/R² ≈ 0.43 t of rotating mass (−0.3 % on V1)
     assert vb < va and vb == pytest.approx(va, rel=0.01)
+
+
+def test_aircraft_is_held_at_rest_after_the_stop():
+    r = _run(CALM, *DETAILED, *SHORT, "simulation.hold_after_stop_s=5")
+    assert r.summary["stopped"] and r.timeseries["time_s"][-1] > r.summary["stop_time_s"] + 4.99
+    assert r.summary["drift_after_stop_m"] < 0.05, r.summary["drift_after_stop_m"]
