@@ -29,7 +29,7 @@ from gear_plugin.components.base import build
 from gear_plugin.components.wheel import WheelStation
 from gear_plugin.errors import SimulationError as DivergenceError
 from gear_plugin.fmi import build_fmu_component, is_fmu_variant
-from gear_plugin.fdm.model import AircraftModel, slug
+from gear_plugin.fdm.model import AircraftModel, body_to_ned, slug
 from gear_plugin.gear_system import GearSystem, UnitSpec, load_gear_system
 from gear_plugin.scenario import Scenario
 
@@ -175,7 +175,7 @@ class DetailedGear:
         u, v, w, pr, qr, rr = (n.get_double_value() for n in self._body)
         phi, theta, psi = (n.get_double_value() for n in self._euler)
         cgx, cgy, cgz = (n.get_double_value() for n in self._cg)
-        dcm = _body_to_ned(phi, theta, psi)
+        dcm = body_to_ned(phi, theta, psi)
         t = self.ac.time_s()
         steer_cmd = math.radians(self.sc.controls.nose_steering_deg)
         if self._at_onset is None and max(demand) > 0.0:
@@ -269,13 +269,3 @@ class DetailedGear:
         """Free the FMU instances (also after a failed run or a failed attach); idempotent."""
         while self._closeable:
             self._closeable.pop().close()
-
-
-def _body_to_ned(phi: float, theta: float, psi: float) -> list[list[float]]:
-    """Direction cosine matrix body → NED (3-2-1 Euler angles ψ, θ, φ)."""
-    cf, sf, ct, st, cp, sp = math.cos(phi), math.sin(phi), math.cos(theta), math.sin(theta), math.cos(psi), math.sin(psi)
-    return [
-        [ct * cp, sf * st * cp - cf * sp, cf * st * cp + sf * sp],
-        [ct * sp, sf * st * sp + cf * cp, cf * st * sp - sf * cp],
-        [-st, sf * ct, cf * ct],
-    ]

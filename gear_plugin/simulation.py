@@ -23,7 +23,7 @@ from gear_plugin.components.autobrake import RtoAutobrake
 from gear_plugin.errors import SimulationError
 from gear_plugin.fdm.engines import AutomatonEngines
 from gear_plugin.fdm.jsbsim_gear import JsbsimGear
-from gear_plugin.fdm.model import AircraftModel, slug
+from gear_plugin.fdm.model import AircraftModel, body_to_ned, slug
 from gear_plugin.gear_system import braked_weight_share
 from gear_plugin.scenario import Scenario
 
@@ -76,9 +76,11 @@ class Simulation:
         self._cgx, self._cgy = p.node("inertia/cg-x-in"), p.node("inertia/cg-y-in")
         self._gears = [
             (f"along_{slug(c.name)}_m", f"cross_{slug(c.name)}_m",
-             p.node(f"gear/unit[{c.index}]/x-position"), p.node(f"gear/unit[{c.index}]/y-position"))
+             [p.node(f"gear/unit[{c.index}]/{a}-position") for a in "xyz"], p.node(f"gear/unit[{c.index}]/compression-ft"))
             for c in self.aircraft.bogeys()
         ]
+        self._euler = [p.node(f"attitude/{a}-rad") for a in ("phi", "theta")]
+        self._cgz = p.node("inertia/cg-z-in")
         self.left_main = slug(self.aircraft.left_main().name)
         self._uvw = [p.node(f"velocities/{a}-fps") for a in "uvw"]
         self._f_aero = [p.node(f"forces/fb{a}-aero-lbs") for a in "xyz"]
@@ -87,15 +89,18 @@ class Simulation:
         """The aircraft state in SI, runway frame."""
         n, e = units.ft_to_m(self._n.get_double_value()), units.ft_to_m(self._e.get_double_value())
         psi = self._psi.get_double_value()
-        c, s = math.cos(psi), math.sin(psi)
+        dcm = body_to_ned(self._euler[0].get_double_value(), self._euler[1].get_double_value(), psi)
         rwy = self.aircraft.runway
         along, cross = rwy.along_cross(n, e)
         row = {"along_cg_m": along, "cross_cg_m": cross}
-        cgx, cgy = self._cgx.get_double_value(), self._cgy.get_double_value()
-        for along_key, cross_key, gx, gy in self._gears:
-            dx = -(gx.get_double_value() - cgx) * units.INCH  # body x forward, structural x aft
-            dy = (gy.get_double_value() - cgy) * units.INCH
-            row[along_key], row[cross_key] = rwy.along_cross(n + dx * c - dy * s, e + dx * s + dy * c)
+        cg = (self._cgx.get_double_value(), self._cgy.get_double_value(), self._cgz.get_double_value())
+        for along_key, cross_key, pos, comp in self._gears:
+            gx, gy, gz = (q.get_double_value() for q in pos)
+            # contact patch relative to the CG in body axes (x fwd, y right, z down), m
+            r = (-(gx - cg[0]) * units.INCH, (gy - cg[1]) * units.INCH,
+                 -(gz - cg[2]) * units.INCH - units.ft_to_m(comp.get_double_value()))
+            d_n, d_e = (sum(dcm[k][j] * r[j] for j in range(3)) for k in (0, 1))
+            row[along_key], row[cross_key] = rwy.along_cross(n + d_n, e + d_e)
         row["ground_speed_mps"] = units.ft_to_m(self._vg.get_double_value())
         row["heading_deg"] = math.degrees(psi) % 360.0
         row["lateral_accel_cg_mps2"] = self._ny.get_double_value() * units.G0
@@ -143,9 +148,11 @@ class Simulation:
         to_stop = {k: v[:n_stop] for k, v in series.items()} if n_stop else series
         summary = summarise(self.scenario, to_stop, reason, self.autobrake.engaged_at_s, self.left_main)
         if n_stop and s.hold_after_stop_s > 0.0:
-            held = np.hypot(series["along_cg_m"][n_stop - 1:] - series["along_cg_m"][n_stop - 1],
-                            series["cross_cg_m"][n_stop - 1:] - series["cross_cg_m"][n_stop - 1])
-            summary["drift_after_stop_m"] = float(np.max(held))
+            gear = [k[len("along_"):] for k in series if k.startswith("along_") and k != "along_cg_m"]
+            summary["drift_after_stop_m"] = max(  # of the contact patches: the body may still pitch
+                float(np.max(np.hypot(series[f"along_{g}"][n_stop - 1:] - series[f"along_{g}"][n_stop - 1],
+                                      series[f"cross_{g}"][n_stop - 1:] - series[f"cross_{g}"][n_stop - 1])))
+                for g in gear)
         summary.update(self.gear.summary())
         summary["mass_kg"] = self.aircraft.props.get("inertia/mass-slugs") * units.SLUG
         share = braked_weight_share(self.aircraft.copy.tree.getroot())

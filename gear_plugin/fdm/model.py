@@ -64,6 +64,17 @@ class Props:
         self.node(path, create=True).set_double_value(float(value))
 
 
+def body_to_ned(phi: float, theta: float, psi: float) -> list[list[float]]:
+    """Direction cosine matrix body → NED (3-2-1 Euler angles ψ, θ, φ in rad)."""
+    cf, sf, ct, st = math.cos(phi), math.sin(phi), math.cos(theta), math.sin(theta)
+    cp, sp = math.cos(psi), math.sin(psi)
+    return [
+        [ct * cp, sf * st * cp - cf * sp, cf * st * cp + sf * sp],
+        [ct * sp, sf * st * sp + cf * cp, cf * st * sp - sf * cp],
+        [-st, sf * ct, cf * ct],
+    ]
+
+
 class RunwayFrame:
     """Runway frame: origin at brake release, ``along`` the runway heading, ``cross`` to its right.
 
