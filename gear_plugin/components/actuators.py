@@ -25,14 +25,22 @@ torque is k_t·i_m with the phase current
 K_ω (A·s/rad) is the drive's resolver speed feedback ("active damping"); it vanishes at standstill,
 so it does not change any steady force, and it is sized so that the stack contact mode is critically
 damped. Without it the current-driven rotor on the stiff stack is a lightly damped oscillator.
+
+Kernels (kernels.py): each model's step is one function ``_<model>_step(p, s, current_a, dt) -> force_n``
+over its parameter vector ``p`` (``kernel_parameters()``, order written above each kernel) and its
+state array ``s`` (the model's state attributes are views of ``s``); ``step`` calls it, a compiled
+wheel station compiles it.
 """
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Callable, Protocol
+from typing import Protocol
+
+import numpy as np
 
 from gear_plugin.components.base import Component, ComponentError, register
+from gear_plugin.components.kernels import kernel, state_field
 
 TWO_PI = 2.0 * math.pi
 # RK4 is run with internal steps h <= RK4_STEP_FRACTION / |λ|max (λ: fastest linear eigenvalue
@@ -79,64 +87,86 @@ def _require_nonnegative(comp: Component, names: tuple[str, ...]) -> None:
         _require(comp, name, comp.p[name] >= 0.0, ">= 0")
 
 
-def _rk4(f: Callable[[float, float], tuple[float, float]], y0: float, y1: float, h: float) -> tuple[float, float]:
-    """One classical Runge-Kutta step of the autonomous 2-state system (y0, y1)' = f(y0, y1)."""
-    a0, a1 = f(y0, y1)
-    b0, b1 = f(y0 + 0.5 * h * a0, y1 + 0.5 * h * a1)
-    c0, c1 = f(y0 + 0.5 * h * b0, y1 + 0.5 * h * b1)
-    d0, d1 = f(y0 + h * c0, y1 + h * c1)
+@kernel
+def _rk4_combine(y0, y1, h, a0, a1, b0, b1, c0, c1, d0, d1):
+    """Classical Runge-Kutta update of (y0, y1) from the four stage slopes a, b, c, d."""
     return (y0 + h / 6.0 * (a0 + 2.0 * b0 + 2.0 * c0 + d0), y1 + h / 6.0 * (a1 + 2.0 * b1 + 2.0 * c1 + d1))
 
 
-def _bracketed_root(g: Callable[[float], float], lo: float, hi: float, g_lo: float, g_hi: float,
-                    tol: float) -> float:
-    """Root of an increasing g on [lo, hi] with g(lo) < 0 < g(hi): Illinois (modified regula falsi).
+@kernel
+def _drive_torque(k_t, k_omega, i_max, i_cmd, omega):
+    """Current-commanded motor torque with speed-feedback damping and current limit:
+    T_m = k_t · clip(i_cmd − K_ω ω, −i_max, i_max), N·m."""
+    i_m = min(max(i_cmd - k_omega * omega, -i_max), i_max)
+    return k_t * i_m
 
-    Falls back to bisection if the secant point is not strictly inside the bracket.
-    """
-    side = 0
-    while hi - lo > tol:
-        x = (lo * g_hi - hi * g_lo) / (g_hi - g_lo)
-        if not lo < x < hi:
-            x = 0.5 * (lo + hi)
-        gx = g(x)
-        if gx < 0.0:
-            lo, g_lo = x, gx
-            g_hi = 0.5 * g_hi if side == -1 else g_hi
-            side = -1
-        elif gx > 0.0:
-            hi, g_hi = x, gx
-            g_lo = 0.5 * g_lo if side == 1 else g_lo
-            side = 1
-        else:
-            return x
-    return 0.5 * (lo + hi)
+
+@kernel
+def _n_substeps(dt, h_max):
+    """Number of equal steps no longer than h_max in dt."""
+    return max(1, int(math.ceil(dt / h_max)))
 
 
 def _substeps(dt: float, h_max: float) -> tuple[int, float]:
     """Split dt into n equal steps no longer than h_max."""
     if not (dt >= 0.0 and math.isfinite(dt)):
         raise ComponentError(f"actuator step: dt = {dt!r}; allowed: finite, >= 0")
-    n = max(1, math.ceil(dt / h_max))
+    n = _n_substeps(dt, h_max)
     return n, dt / n
 
 
-class _MotorDrive:
-    """Current-commanded motor torque with speed-feedback damping and current limit.
+class _KernelActuator(Component):
+    """Parameter vector, state array and ``step`` through the model's kernel."""
 
-    T_m = k_t · clip(i_cmd − K_ω ω, −i_max, i_max)      [N·m]
-    """
+    def _init_kernel(self, n_state: int) -> None:
+        self._pv = [float(v) for v in self.kernel_parameters()]
+        self._s = np.zeros(n_state)
 
-    def __init__(self, k_t: float, k_omega: float, i_max: float):
-        self.k_t, self.k_omega, self.i_max = k_t, k_omega, i_max
+    def kernel_parameters(self) -> list[float]:
+        raise NotImplementedError
 
-    def torque(self, i_cmd: float, omega: float) -> float:
-        i_m = min(max(i_cmd - self.k_omega * omega, -self.i_max), self.i_max)
-        return self.k_t * i_m
+    @property
+    def max_current_a(self) -> float:
+        return self.p["max_current_a"]
+
+    def step(self, current_a: float, dt: float) -> float:
+        _substeps(dt, self._h_max)   # validates dt
+        return type(self).KERNELS["step"](self._pv, self._s, current_a, dt)
+
+
+# EMA p: ElectroMechanicalActuator.PARAMETERS order (0-11), then r 12, k_unit 13, θ_gap 14, θ_stop 15, h_max 16
+# s: θ, ω, force_n
+@kernel
+def _ema_rhs(p, current_a, theta, omega):
+    k_t, inv_j, b_v, k_w, i_max, eta = p[1], 1.0 / p[2], p[3], p[4], p[0], p[7]
+    r, k_unit, theta_gap = p[12], p[13], p[14]
+    t_load = k_unit * r * max(theta - theta_gap, 0.0) * (r / eta)
+    return omega, (_drive_torque(k_t, k_w, i_max, current_a, omega) - b_v * omega - t_load) * inv_j
+
+
+@kernel
+def _ema_step(p, s, current_a, dt):
+    theta_stop, h_max = p[15], p[16]
+    n = _n_substeps(dt, h_max)
+    h = dt / n
+    theta, omega = float(s[0]), float(s[1])
+    for _ in range(n):
+        a0, a1 = _ema_rhs(p, current_a, theta, omega)
+        b0, b1 = _ema_rhs(p, current_a, theta + 0.5 * h * a0, omega + 0.5 * h * a1)
+        c0, c1 = _ema_rhs(p, current_a, theta + 0.5 * h * b0, omega + 0.5 * h * b1)
+        d0, d1 = _ema_rhs(p, current_a, theta + h * c0, omega + h * c1)
+        theta, omega = _rk4_combine(theta, omega, h, a0, a1, b0, b1, c0, c1, d0, d1)
+        if theta <= 0.0 and omega <= 0.0:
+            theta, omega = 0.0, 0.0
+        elif theta >= theta_stop and omega >= 0.0:
+            theta, omega = theta_stop, 0.0
+    force = p[8] * (p[13] * p[12] * max(theta - p[14], 0.0))
+    s[0], s[1], s[2] = theta, omega, force
+    return force
 
 
 @register("actuator", "ema")
-class ElectroMechanicalActuator(Component):
+class ElectroMechanicalActuator(_KernelActuator):
     """n identical EMAs on one brake, each receiving the same current command.
 
     State per unit: motor angle θ (rad, 0 = ram fully retracted) and speed ω (rad/s).
@@ -181,17 +211,22 @@ class ElectroMechanicalActuator(Component):
         n = self.p["n_units"]
         _require(self, "n_units", n >= 1 and n == int(n), "integer >= 1")
         p = self.p
-        self._drive = _MotorDrive(p["torque_constant"], p["damping_gain"], p["max_current_a"])
         self._r = p["screw_lead"] / (TWO_PI * p["gear_ratio"])      # ram m per motor rad
         self._k_unit = p["stack_stiffness"] / n
         self._theta_gap = p["running_clearance"] / self._r
         self._theta_stop = (p["running_clearance"] + p["max_force"] / p["stack_stiffness"]) / self._r
         self._h_max = RK4_STEP_FRACTION / (self.total_damping() / p["rotor_inertia"] + self.natural_frequency())
+        self._init_kernel(3)
         self.reset()
 
-    @property
-    def max_current_a(self) -> float:
-        return self.p["max_current_a"]
+    KERNELS = {"step": _ema_step}
+    theta = state_field(0, doc="motor angle θ, rad")
+    omega = state_field(1, doc="motor speed ω, rad/s")
+    force_n = state_field(2, doc="clamp force, N")
+
+    def kernel_parameters(self) -> list[float]:
+        return [self.p[n] for n in self.PARAMETERS] + [self._r, self._k_unit, self._theta_gap, self._theta_stop,
+                                                       self._h_max]
 
     def reflected_stiffness(self) -> float:
         """K = (k_stack/n)·(lead/(2πN))²/η, N·m/rad: the stack seen at the motor shaft."""
@@ -218,26 +253,40 @@ class ElectroMechanicalActuator(Component):
     def _unit_force(self, theta: float) -> float:
         return self._k_unit * self._r * max(theta - self._theta_gap, 0.0)
 
-    def step(self, current_a: float, dt: float) -> float:
-        p = self.p
-        inv_j, b_v = 1.0 / p["rotor_inertia"], p["viscous_friction"]
-        reflect = self._r / p["transmission_efficiency"]
 
-        def rhs(theta: float, omega: float) -> tuple[float, float]:
-            t_load = self._unit_force(theta) * reflect
-            return omega, (self._drive.torque(current_a, omega) - b_v * omega - t_load) * inv_j
+# piston kernels: p[o:o+7] = area, preload, k_return, k_stack, gap, volume, bulk_modulus (_BrakePiston.vector)
+@kernel
+def _piston_travel(p, o, pres):
+    area, preload, k_return, k_stack, gap = p[o], p[o + 1], p[o + 2], p[o + 3], p[o + 4]
+    f = pres * area - preload
+    if f <= 0.0:
+        return 0.0
+    if f <= k_return * gap:
+        return f / k_return
+    return gap + (f - k_return * gap) / (k_return + k_stack)
 
-        n, h = _substeps(dt, self._h_max)
-        theta, omega = self.theta, self.omega
-        for _ in range(n):
-            theta, omega = _rk4(rhs, theta, omega, h)
-            if theta <= 0.0 and omega <= 0.0:
-                theta, omega = 0.0, 0.0
-            elif theta >= self._theta_stop and omega >= 0.0:
-                theta, omega = self._theta_stop, 0.0
-        self.theta, self.omega = theta, omega
-        self.force_n = p["n_units"] * self._unit_force(theta)
-        return self.force_n
+
+@kernel
+def _piston_clamp_force(p, o, pres):
+    return p[o + 3] * max(_piston_travel(p, o, pres) - p[o + 4], 0.0)
+
+
+@kernel
+def _piston_stored_volume(p, o, pres):
+    return pres * p[o + 5] / p[o + 6] + p[o] * _piston_travel(p, o, pres)
+
+
+@kernel
+def _piston_compliance(p, o, pres):
+    area, preload, k_return, k_stack, gap = p[o], p[o + 1], p[o + 2], p[o + 3], p[o + 4]
+    f = pres * area - preload
+    if f <= 0.0:
+        stiffness = math.inf
+    elif f <= k_return * gap:
+        stiffness = k_return
+    else:
+        stiffness = k_return + k_stack
+    return p[o + 5] / p[o + 6] + area * area / stiffness
 
 
 @dataclass(frozen=True)
@@ -258,29 +307,21 @@ class _BrakePiston:
     volume: float
     bulk_modulus: float
 
+    def vector(self) -> list[float]:
+        """(area, preload, k_return, k_stack, gap, volume, bulk_modulus): the piston kernels' parameters."""
+        return [self.area, self.preload, self.k_return, self.k_stack, self.gap, self.volume, self.bulk_modulus]
+
     def travel(self, p: float) -> float:
-        f = p * self.area - self.preload
-        if f <= 0.0:
-            return 0.0
-        if f <= self.k_return * self.gap:
-            return f / self.k_return
-        return self.gap + (f - self.k_return * self.gap) / (self.k_return + self.k_stack)
+        return _piston_travel(self.vector(), 0, p)
 
     def clamp_force(self, p: float) -> float:
-        return self.k_stack * max(self.travel(p) - self.gap, 0.0)
+        return _piston_clamp_force(self.vector(), 0, p)
 
     def stored_volume(self, p: float) -> float:
-        return p * self.volume / self.bulk_modulus + self.area * self.travel(p)
+        return _piston_stored_volume(self.vector(), 0, p)
 
     def compliance(self, p: float) -> float:
-        f = p * self.area - self.preload
-        if f <= 0.0:
-            stiffness = math.inf
-        elif f <= self.k_return * self.gap:
-            stiffness = self.k_return
-        else:
-            stiffness = self.k_return + self.k_stack
-        return self.volume / self.bulk_modulus + self.area**2 / stiffness
+        return _piston_compliance(self.vector(), 0, p)
 
     def contact_compliance(self) -> float:
         """C after contact: V0/β + A²/(k_r + k_s), m³/Pa."""
@@ -307,8 +348,39 @@ def _make_piston(comp: Component) -> _BrakePiston:
                         p["stack_stiffness"], p["running_clearance"], p["chamber_volume"], p["bulk_modulus"])
 
 
+# EHA p: ElectroHydrostaticActuator.PARAMETERS order (0-15), then q 16, h_max 17, piston vector 18-24
+# s: ω, pressure_pa, force_n
+_EHA_PISTON = 18
+
+
+@kernel
+def _eha_rhs(p, current_a, omega, pres):
+    i_max, k_t, inv_j, b_v, k_w, eta, c_l, q = p[0], p[1], 1.0 / p[2], p[3], p[4], p[6], p[7], p[16]
+    torque_per_pa = q / eta
+    domega = (_drive_torque(k_t, k_w, i_max, current_a, omega) - b_v * omega - pres * torque_per_pa) * inv_j
+    return domega, (q * omega - c_l * pres) / _piston_compliance(p, _EHA_PISTON, pres)
+
+
+@kernel
+def _eha_step(p, s, current_a, dt):
+    p_max, h_max = p[8], p[17]
+    n = _n_substeps(dt, h_max)
+    h = dt / n
+    omega, pres = float(s[0]), float(s[1])
+    for _ in range(n):
+        a0, a1 = _eha_rhs(p, current_a, omega, pres)
+        b0, b1 = _eha_rhs(p, current_a, omega + 0.5 * h * a0, pres + 0.5 * h * a1)
+        c0, c1 = _eha_rhs(p, current_a, omega + 0.5 * h * b0, pres + 0.5 * h * b1)
+        d0, d1 = _eha_rhs(p, current_a, omega + h * c0, pres + h * c1)
+        omega, pres = _rk4_combine(omega, pres, h, a0, a1, b0, b1, c0, c1, d0, d1)
+        pres = min(max(pres, 0.0), p_max)
+    force = _piston_clamp_force(p, _EHA_PISTON, pres)
+    s[0], s[1], s[2] = omega, pres, force
+    return force
+
+
 @register("actuator", "eha")
-class ElectroHydrostaticActuator(Component):
+class ElectroHydrostaticActuator(_KernelActuator):
     """Motor -> fixed-displacement pump -> brake piston chamber (closed circuit, local to the brake).
 
     States: motor/pump speed ω (rad/s), chamber pressure p (Pa, gauge over the reservoir).
@@ -347,17 +419,21 @@ class ElectroHydrostaticActuator(Component):
         _require(self, "pump_efficiency", 0.0 < eta <= 1.0, "0 < value <= 1")
         self.piston = _make_piston(self)
         p = self.p
-        self._drive = _MotorDrive(p["torque_constant"], p["damping_gain"], p["max_current_a"])
         self._q = p["pump_displacement"] / TWO_PI
         c_min = p["chamber_volume"] / p["bulk_modulus"]
         rate = (self.total_damping() / p["rotor_inertia"] + p["leakage_coefficient"] / c_min
                 + math.sqrt(self._q**2 / (eta * p["rotor_inertia"] * c_min)))
         self._h_max = RK4_STEP_FRACTION / rate
+        self._init_kernel(3)
         self.reset()
 
-    @property
-    def max_current_a(self) -> float:
-        return self.p["max_current_a"]
+    KERNELS = {"step": _eha_step}
+    omega = state_field(0, doc="motor/pump speed ω, rad/s")
+    pressure_pa = state_field(1, doc="chamber pressure, Pa")
+    force_n = state_field(2, doc="clamp force, N")
+
+    def kernel_parameters(self) -> list[float]:
+        return [self.p[n] for n in self.PARAMETERS] + [self._q, self._h_max] + self.piston.vector()
 
     def total_damping(self) -> float:
         """b + k_t·K_ω, N·m·s/rad."""
@@ -384,27 +460,74 @@ class ElectroHydrostaticActuator(Component):
     def reset(self) -> None:
         self.omega, self.pressure_pa, self.force_n = 0.0, 0.0, 0.0
 
-    def step(self, current_a: float, dt: float) -> float:
-        p = self.p
-        inv_j, b_v, c_l = 1.0 / p["rotor_inertia"], p["viscous_friction"], p["leakage_coefficient"]
-        q, torque_per_pa, p_max = self._q, self._q / p["pump_efficiency"], p["relief_pressure"]
 
-        def rhs(omega: float, pres: float) -> tuple[float, float]:
-            domega = (self._drive.torque(current_a, omega) - b_v * omega - pres * torque_per_pa) * inv_j
-            return domega, (q * omega - c_l * pres) / self.piston.compliance(pres)
+# hydraulic p: HydraulicServoActuator.PARAMETERS order (0-11), then flow gain 12, h_max 13, piston vector 14-20
+# s: pressure_pa, force_n
+_HYD_PISTON = 14
 
-        n, h = _substeps(dt, self._h_max)
-        omega, pres = self.omega, self.pressure_pa
-        for _ in range(n):
-            omega, pres = _rk4(rhs, omega, pres, h)
-            pres = min(max(pres, 0.0), p_max)
-        self.omega, self.pressure_pa = omega, pres
-        self.force_n = self.piston.clamp_force(pres)
-        return self.force_n
+
+@kernel
+def _hydraulic_flow(p, u_cmd, pres):
+    """Valve flow Q(u_cmd, p), m³/s."""
+    p_s, flow_gain = p[1], p[12]
+    u = min(max(u_cmd - pres / p_s, -1.0), 1.0)
+    head = p_s - pres if u >= 0.0 else pres
+    return flow_gain * u * math.sqrt(max(head, 0.0))
+
+
+@kernel
+def _hydraulic_residual(p, u_cmd, w_k, h, p_next):
+    """g(p) = W(p) − W(p_k) − h·Q(p), m³ (increasing in p)."""
+    return _piston_stored_volume(p, _HYD_PISTON, p_next) - w_k - h * _hydraulic_flow(p, u_cmd, p_next)
+
+
+@kernel
+def _hydraulic_implicit_step(p, u_cmd, pres, h):
+    """Backward Euler: the root of g in [0, p_s] by the Illinois method (modified regula falsi),
+    falling back to bisection if the secant point is not strictly inside the bracket."""
+    p_s = p[1]
+    w_k = _piston_stored_volume(p, _HYD_PISTON, pres)
+    lo, hi = 0.0, p_s
+    g_lo, g_hi = _hydraulic_residual(p, u_cmd, w_k, h, lo), _hydraulic_residual(p, u_cmd, w_k, h, hi)
+    if g_lo >= 0.0:
+        return 0.0
+    if g_hi <= 0.0:
+        return p_s
+    side = 0
+    while hi - lo > ROOT_TOLERANCE_PA:
+        x = (lo * g_hi - hi * g_lo) / (g_hi - g_lo)
+        if not lo < x < hi:
+            x = 0.5 * (lo + hi)
+        gx = _hydraulic_residual(p, u_cmd, w_k, h, x)
+        if gx < 0.0:
+            lo, g_lo = x, gx
+            g_hi = 0.5 * g_hi if side == -1 else g_hi
+            side = -1
+        elif gx > 0.0:
+            hi, g_hi = x, gx
+            g_lo = 0.5 * g_lo if side == 1 else g_lo
+            side = 1
+        else:
+            return x
+    return 0.5 * (lo + hi)
+
+
+@kernel
+def _hydraulic_step(p, s, current_a, dt):
+    i_max, h_max = p[0], p[13]
+    u_cmd = min(max(current_a, -i_max), i_max) / i_max
+    n = _n_substeps(dt, h_max)
+    h = dt / n
+    pres = float(s[0])
+    for _ in range(n):
+        pres = _hydraulic_implicit_step(p, u_cmd, pres, h)
+    force = _piston_clamp_force(p, _HYD_PISTON, pres)
+    s[0], s[1] = pres, force
+    return force
 
 
 @register("actuator", "hydraulic")
-class HydraulicServoActuator(Component):
+class HydraulicServoActuator(_KernelActuator):
     """Pressure-control servo valve fed by the aircraft hydraulic supply, line, brake pistons.
 
     Spool opening (pressure feedback on the spool, static spool: its ~100 Hz dynamics are not
@@ -440,11 +563,15 @@ class HydraulicServoActuator(Component):
         self._flow_gain = cd * p["valve_max_area"] * math.sqrt(2.0 / p["fluid_density"])
         c_min = p["chamber_volume"] / p["bulk_modulus"]
         self._h_max = 0.1 * self.time_constant(0.0, c_min)
+        self._init_kernel(2)
         self.reset()
 
-    @property
-    def max_current_a(self) -> float:
-        return self.p["max_current_a"]
+    KERNELS = {"step": _hydraulic_step}
+    pressure_pa = state_field(0, doc="chamber pressure, Pa")
+    force_n = state_field(1, doc="clamp force, N")
+
+    def kernel_parameters(self) -> list[float]:
+        return [self.p[n] for n in self.PARAMETERS] + [self._flow_gain, self._h_max] + self.piston.vector()
 
     def time_constant(self, pressure_pa: float, compliance: float | None = None) -> float:
         """τ = C·p_s/(C_d A_v √(2(p_s − p)/ρ)) at the operating pressure (contact compliance by default), s."""
@@ -458,35 +585,3 @@ class HydraulicServoActuator(Component):
 
     def reset(self) -> None:
         self.pressure_pa, self.force_n = 0.0, 0.0
-
-    def _flow(self, u_cmd: float, pres: float) -> float:
-        p_s = self.p["supply_pressure"]
-        u = min(max(u_cmd - pres / p_s, -1.0), 1.0)
-        head = p_s - pres if u >= 0.0 else pres
-        return self._flow_gain * u * math.sqrt(max(head, 0.0))
-
-    def _implicit_step(self, u_cmd: float, pres: float, h: float) -> float:
-        """Backward Euler: the root of g(p) = W(p) − W(p_k) − h·Q(p) in [0, p_s] (g increasing)."""
-        w_k = self.piston.stored_volume(pres)
-
-        def g(p_next: float) -> float:
-            return self.piston.stored_volume(p_next) - w_k - h * self._flow(u_cmd, p_next)
-
-        p_s = self.p["supply_pressure"]
-        g_lo, g_hi = g(0.0), g(p_s)
-        if g_lo >= 0.0:
-            return 0.0
-        if g_hi <= 0.0:
-            return p_s
-        return _bracketed_root(g, 0.0, p_s, g_lo, g_hi, ROOT_TOLERANCE_PA)
-
-    def step(self, current_a: float, dt: float) -> float:
-        i_max = self.p["max_current_a"]
-        u_cmd = min(max(current_a, -i_max), i_max) / i_max
-        n, h = _substeps(dt, self._h_max)
-        pres = self.pressure_pa
-        for _ in range(n):
-            pres = self._implicit_step(u_cmd, pres, h)
-        self.pressure_pa = pres
-        self.force_n = self.piston.clamp_force(pres)
-        return self.force_n

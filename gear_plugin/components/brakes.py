@@ -3,6 +3,11 @@
 Model ``carbon_disc``: multi-disc carbon-carbon heat sink (rotors keyed to the wheel, stators to
 the torque tube), lumped into one thermal node, coupled to a second node, the wheel rim / tyre bead
 where the fuse plugs sit. Parameter derivations: docs/brakes_actuators.md.
+
+Kernels (kernels.py): torque capacity and heat absorption are ``_carbon_capacity`` / ``_carbon_absorb``
+over the parameter vector ``kernel_parameters()`` and the state array ``_s`` = (temperature_k,
+rim_temperature_k, energy_j, fuse_plug_blown); the methods call them, a compiled wheel station
+compiles them.
 """
 from __future__ import annotations
 
@@ -10,7 +15,10 @@ import math
 from dataclasses import dataclass
 from typing import Protocol
 
+import numpy as np
+
 from gear_plugin.components.base import Component, ComponentError, register
+from gear_plugin.components.kernels import kernel, state_field
 
 FUSE_TIME_TOLERANCE_S = 1e-3   # bracket width of the fuse-release time root (bisection)
 
@@ -60,9 +68,49 @@ class CooldownForecast:
     time_to_fuse_release_s: float
 
 
+@kernel
 def _phi1(z: float) -> float:
     """φ1(z) = (e^z − 1)/z, φ1(0) = 1 (exact integrator of y' = λy + g over one step)."""
     return math.expm1(z) / z if z != 0.0 else 1.0
+
+
+# p: torque per newton 0, T_amb 1, T_fuse 2, Q = ((q00, q01), (q10, q11)) 3-6, λ1 7, λ2 8, √C_h 9, √C_r 10
+# s: temperature_k, rim_temperature_k, energy_j, fuse_plug_blown (0/1)
+@kernel
+def _carbon_capacity(p, s, clamp_force_n):
+    return p[0] * max(clamp_force_n, 0.0)
+
+
+@kernel
+def _carbon_modal(p, t_h, t_r):
+    """y = Qᵀ C^½ θ of the temperatures (T_h, T_r)."""
+    w0 = p[9] * (t_h - p[1])
+    w1 = p[10] * (t_r - p[1])
+    return p[3] * w0 + p[5] * w1, p[4] * w0 + p[6] * w1
+
+
+@kernel
+def _carbon_from_modal(p, y0, y1):
+    """(T_h, T_r) in K from modal coordinates."""
+    return p[1] + (p[3] * y0 + p[4] * y1) / p[9], p[1] + (p[5] * y0 + p[6] * y1) / p[10]
+
+
+@kernel
+def _carbon_absorb(p, s, power_w, dt):
+    """Exact modal update for P held over dt; returns 2 (nothing changed) if P or dt is invalid, else 0."""
+    if not (math.isfinite(power_w) and power_w >= 0.0 and math.isfinite(dt) and dt >= 0.0):
+        return 2
+    y0, y1 = _carbon_modal(p, float(s[0]), float(s[1]))
+    f = power_w / p[9]                    # f = C^−½ (P, 0)
+    l0, l1 = p[7], p[8]
+    y0 += dt * _phi1(l0 * dt) * (l0 * y0 + p[3] * f)
+    y1 += dt * _phi1(l1 * dt) * (l1 * y1 + p[4] * f)
+    t_h, t_r = _carbon_from_modal(p, y0, y1)
+    s[0], s[1] = t_h, t_r
+    s[2] = s[2] + power_w * dt
+    if s[3] == 0.0 and t_r >= p[2]:
+        s[3] = 1.0
+    return 0
 
 
 @register("brake", "carbon_disc")
@@ -123,7 +171,20 @@ class CarbonDiscBrake(Component):
             self._require(name, p[name] >= 0.0, ">= 0")
         self._torque_per_newton = p["effectiveness"] * p["pad_friction"] * p["friction_faces"] * p["effective_radius"]
         self._setup_thermal()
+        self._pv = [float(v) for v in self.kernel_parameters()]
+        self._s = np.zeros(4)
         self.reset()
+
+    KERNELS = {"capacity": _carbon_capacity, "absorb": _carbon_absorb}
+    temperature_k = state_field(0, doc="heat-sink bulk temperature, K")
+    rim_temperature_k = state_field(1, doc="wheel rim / tyre bead temperature at the fuse plugs, K")
+    energy_j = state_field(2, doc="cumulative absorbed energy, J")
+    fuse_plug_blown = state_field(3, bool, doc="rim reached the fuse temperature (latched until reset)")
+
+    def kernel_parameters(self) -> list[float]:
+        (q00, q01), (q10, q11) = self._q
+        return [self._torque_per_newton, self.p["ambient_temperature"], self.p["fuse_temperature"],
+                q00, q01, q10, q11, *self._lam, *self._sqrt_c]
 
     def _require(self, name: str, ok: bool, allowed: str) -> None:
         if not ok:
@@ -182,35 +243,21 @@ class CarbonDiscBrake(Component):
         self.fuse_plug_blown = self.rim_temperature_k >= self.p["fuse_temperature"]
 
     def torque_capacity(self, clamp_force_n: float) -> float:
-        return self._torque_per_newton * max(clamp_force_n, 0.0)
+        return _carbon_capacity(self._pv, self._s, clamp_force_n)
 
     def _modal(self) -> tuple[float, float]:
         """y = Qᵀ C^½ θ of the present state."""
-        t_amb = self.p["ambient_temperature"]
-        w0 = self._sqrt_c[0] * (self.temperature_k - t_amb)
-        w1 = self._sqrt_c[1] * (self.rim_temperature_k - t_amb)
-        (q00, q01), (q10, q11) = self._q
-        return q00 * w0 + q10 * w1, q01 * w0 + q11 * w1
+        return _carbon_modal(self._pv, self.temperature_k, self.rim_temperature_k)
 
     def _from_modal(self, y0: float, y1: float) -> tuple[float, float]:
         """(T_h, T_r) in K from modal coordinates."""
-        (q00, q01), (q10, q11) = self._q
-        t_amb = self.p["ambient_temperature"]
-        return (t_amb + (q00 * y0 + q01 * y1) / self._sqrt_c[0], t_amb + (q10 * y0 + q11 * y1) / self._sqrt_c[1])
+        return _carbon_from_modal(self._pv, y0, y1)
 
     def absorb(self, power_w: float, dt: float) -> None:
         if not (math.isfinite(power_w) and power_w >= 0.0 and math.isfinite(dt) and dt >= 0.0):
             raise ComponentError(
                 f"brake absorb: power_w = {power_w!r}, dt = {dt!r}; allowed: finite, power_w >= 0 (|T·ω|), dt >= 0")
-        y0, y1 = self._modal()
-        f = power_w / self._sqrt_c[0]                    # f = C^−½ (P, 0)
-        (q00, q01), _ = self._q
-        l0, l1 = self._lam
-        y0 += dt * _phi1(l0 * dt) * (l0 * y0 + q00 * f)
-        y1 += dt * _phi1(l1 * dt) * (l1 * y1 + q01 * f)
-        self.temperature_k, self.rim_temperature_k = self._from_modal(y0, y1)
-        self.energy_j += power_w * dt
-        self.fuse_plug_blown = self.fuse_plug_blown or self.rim_temperature_k >= self.p["fuse_temperature"]
+        _carbon_absorb(self._pv, self._s, power_w, dt)
 
     def temperatures_after(self, t_s: float) -> tuple[float, float]:
         """(T_heat_sink, T_rim) in K, t_s seconds from now with no more heat input (closed form)."""

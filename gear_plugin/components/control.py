@@ -7,13 +7,20 @@ Slip (braking positive), regularised so that it stays bounded at low speed:
 Below the cut-out speed (≈ 10 kt) every controller stops regulating and passes the demand, as
 real antiskid systems do to allow the aircraft to be held and taxied. FAR 25.109(c)(2) rates the
 classes: on-off 0.30, quasi-modulating 0.50, fully modulating 0.80 antiskid efficiency.
+
+Kernels (kernels.py): each controller's law is ``_<model>_current(p, s, demand, wheel speed, reference
+speed, dt)`` over its parameter vector (PARAMETERS order) and state array ``_s``; ``current`` calls it,
+a compiled wheel station compiles it.
 """
 from __future__ import annotations
 
 import math
 from typing import ClassVar, Protocol
 
+import numpy as np
+
 from gear_plugin.components.base import Component, ComponentError, register
+from gear_plugin.components.kernels import kernel, state_field
 
 
 class Antiskid(Protocol):
@@ -40,6 +47,7 @@ def _require(comp: Component, name: str, ok: bool, allowed: str) -> None:
             f"antiskid model '{comp.model}': parameter '{name}' = {comp.p[name]!r}; allowed: {allowed}")
 
 
+@kernel
 def slip(wheel_speed_mps: float, reference_speed_mps: float, regularisation_speed_mps: float) -> float:
     """λ = (v_ref − v_w)/max(v_ref, v_reg), dimensionless."""
     return (reference_speed_mps - wheel_speed_mps) / max(reference_speed_mps, regularisation_speed_mps)
@@ -58,8 +66,60 @@ def _check_speeds(comp: Component) -> None:
     _require(comp, "regularisation_speed", comp.p["regularisation_speed"] > 0.0, "> 0")
 
 
+class _KernelAntiskid(Component):
+    """Parameter vector (PARAMETERS order), state array and ``current`` through the model's kernel."""
+
+    N_STATE: ClassVar[int] = 0
+
+    def __init__(self, parameters):
+        super().__init__(parameters)
+        self._pv = [self.p[name] for name in self.PARAMETERS]
+        self._s = np.zeros(self.N_STATE)
+
+    def kernel_parameters(self) -> list[float]:
+        return list(self._pv)
+
+    def current(self, demand_current_a: float, wheel_speed_mps: float, reference_speed_mps: float,
+                dt: float) -> float:
+        _check_dt(dt)
+        return type(self).KERNELS["current"](self._pv, self._s, demand_current_a, wheel_speed_mps,
+                                             reference_speed_mps, dt)
+
+
+# p: target_slip, proportional_gain, integral_gain, cutout_speed, regularisation_speed; s: integrator, release fraction
+@kernel
+def _modulating_current(p, s, demand_current_a, wheel_speed_mps, reference_speed_mps, dt):
+    if reference_speed_mps < p[3]:
+        s[0], s[1] = 0.0, 0.0
+        return demand_current_a
+    e = slip(wheel_speed_mps, reference_speed_mps, p[4]) - p[0]
+    integrator = min(max(float(s[0]) + p[2] * e * dt, 0.0), 1.0)
+    release = min(max(p[1] * e + integrator, 0.0), 1.0)
+    s[0], s[1] = integrator, release
+    return demand_current_a * (1.0 - release)
+
+
+# p: release_slip, reapply_slip, cutout_speed, regularisation_speed; s: released (0/1)
+@kernel
+def _on_off_current(p, s, demand_current_a, wheel_speed_mps, reference_speed_mps, dt):
+    if reference_speed_mps < p[2]:
+        s[0] = 0.0
+        return demand_current_a
+    lam = slip(wheel_speed_mps, reference_speed_mps, p[3])
+    if lam > p[0]:
+        s[0] = 1.0
+    elif lam < p[1]:
+        s[0] = 0.0
+    return 0.0 if s[0] != 0.0 else demand_current_a
+
+
+@kernel
+def _pass_current(p, s, demand_current_a, wheel_speed_mps, reference_speed_mps, dt):
+    return demand_current_a
+
+
 @register("antiskid", "modulating")
-class ModulatingAntiskid(Component):
+class ModulatingAntiskid(_KernelAntiskid):
     """Fully modulating slip regulator (PI on slip, acting as a release fraction).
 
         e = λ − λ*                       slip excess over the target slip λ*
@@ -81,6 +141,10 @@ class ModulatingAntiskid(Component):
     }
     INPUTS = {"demand_current_a": "A", "wheel_speed_mps": "m/s", "reference_speed_mps": "m/s"}
     OUTPUTS = {"current_a": "A", "release_fraction": "1"}
+    KERNELS = {"current": _modulating_current}
+    N_STATE = 2
+    integrator = state_field(0, doc="integrator (bias) of the release fraction, -")
+    release_fraction = state_field(1, doc="release fraction r, -")
 
     def __init__(self, parameters):
         super().__init__(parameters)
@@ -94,21 +158,9 @@ class ModulatingAntiskid(Component):
         self.integrator = 0.0
         self.release_fraction = 0.0
 
-    def current(self, demand_current_a: float, wheel_speed_mps: float, reference_speed_mps: float,
-                dt: float) -> float:
-        _check_dt(dt)
-        p = self.p
-        if reference_speed_mps < p["cutout_speed"]:
-            self.reset()
-            return demand_current_a
-        e = slip(wheel_speed_mps, reference_speed_mps, p["regularisation_speed"]) - p["target_slip"]
-        self.integrator = min(max(self.integrator + p["integral_gain"] * e * dt, 0.0), 1.0)
-        self.release_fraction = min(max(p["proportional_gain"] * e + self.integrator, 0.0), 1.0)
-        return demand_current_a * (1.0 - self.release_fraction)
-
 
 @register("antiskid", "on_off")
-class OnOffAntiskid(Component):
+class OnOffAntiskid(_KernelAntiskid):
     """On-off (bang-bang) antiskid with hysteresis.
 
     Release (i = 0) when λ > λ_release; re-apply (i = i_demand) once the wheel has spun up,
@@ -118,6 +170,9 @@ class OnOffAntiskid(Component):
     PARAMETERS = {"release_slip": "1", "reapply_slip": "1", **_SPEED_PARAMETERS}
     INPUTS = {"demand_current_a": "A", "wheel_speed_mps": "m/s", "reference_speed_mps": "m/s"}
     OUTPUTS = {"current_a": "A", "released": "1"}
+    KERNELS = {"current": _on_off_current}
+    N_STATE = 1
+    released = state_field(0, bool, doc="brake released (latched between the slip thresholds)")
 
     def __init__(self, parameters):
         super().__init__(parameters)
@@ -130,33 +185,15 @@ class OnOffAntiskid(Component):
     def reset(self) -> None:
         self.released = False
 
-    def current(self, demand_current_a: float, wheel_speed_mps: float, reference_speed_mps: float,
-                dt: float) -> float:
-        _check_dt(dt)
-        p = self.p
-        if reference_speed_mps < p["cutout_speed"]:
-            self.reset()
-            return demand_current_a
-        lam = slip(wheel_speed_mps, reference_speed_mps, p["regularisation_speed"])
-        if lam > p["release_slip"]:
-            self.released = True
-        elif lam < p["reapply_slip"]:
-            self.released = False
-        return 0.0 if self.released else demand_current_a
-
 
 @register("antiskid", "none")
-class NoAntiskid(Component):
+class NoAntiskid(_KernelAntiskid):
     """No antiskid: the demand passes unchanged."""
 
     PARAMETERS: ClassVar[dict[str, str]] = {}
     INPUTS = {"demand_current_a": "A", "wheel_speed_mps": "m/s", "reference_speed_mps": "m/s"}
     OUTPUTS = {"current_a": "A"}
+    KERNELS = {"current": _pass_current}
 
     def reset(self) -> None:
         """Stateless."""
-
-    def current(self, demand_current_a: float, wheel_speed_mps: float, reference_speed_mps: float,
-                dt: float) -> float:
-        _check_dt(dt)
-        return demand_current_a

@@ -19,6 +19,11 @@ x along the wheel heading (forward +), y to the right, z down (aircraft body-axi
 Runway surface: every model has ``mu_scale`` (dry = 1) which multiplies all friction coefficients;
 stiffnesses (slip stiffness, bristle stiffness, relaxation lengths) are tyre properties and are not
 scaled. The wet variants use a constant ``mu_scale`` (see the variant files and docs/tyres_wheel.md).
+
+Kernels (see kernels.py): each model's equations are the ``_<model>_evaluate`` / ``_<model>_rates``
+functions over the model's parameter vector ``kernel_parameters()`` (the order is written at the top
+of each kernel), the state (x0, x1) and the inputs; the methods call them, and a compiled wheel station
+compiles them.
 """
 from __future__ import annotations
 
@@ -28,6 +33,7 @@ from typing import ClassVar, Mapping, Protocol, Sequence, runtime_checkable
 import numpy as np
 
 from gear_plugin.components.base import Component, ComponentError, register
+from gear_plugin.components.kernels import hypot, kernel
 
 TyreOutput = tuple[float, float, float, float, float]
 
@@ -64,25 +70,29 @@ class Tyre(Protocol):
     def friction_bound(self, fz: float, vx: float, vy: float, omega: float, radius: float) -> float: ...
 
 
+@kernel
 def slip_ratio(vx: float, omega: float, radius: float, v_min: float) -> float:
     """λ = (ωR − vx) / max(|vx|, v_min), dimensionless; negative when braking."""
     return (omega * radius - vx) / max(abs(vx), v_min)
 
 
+@kernel
 def slip_angle(vx: float, vy: float, v_min: float) -> float:
     """α = atan2(vy, max(|vx|, v_min)), rad; positive when the contact point moves to the right."""
     return math.atan2(vy, max(abs(vx), v_min))
 
 
+@kernel
 def _limit(fx: float, fy: float, f_max: float) -> tuple[float, float]:
     """Scale (fx, fy) down to magnitude ``f_max`` if it is larger (friction circle)."""
-    f = math.hypot(fx, fy)
+    f = hypot(fx, fy)
     if f <= f_max or f == 0.0:
         return fx, fy
     k = f_max / f
     return fx * k, fy * k
 
 
+@kernel
 def _low_speed_fade(speed: float, fade_speed: float) -> float:
     """½(1 + cos(π V/V_low)) for V < V_low, else 0 (Pacejka's low-speed damping weight), -."""
     if speed >= fade_speed:
@@ -90,9 +100,11 @@ def _low_speed_fade(speed: float, fade_speed: float) -> float:
     return 0.5 * (1.0 + math.cos(math.pi * speed / fade_speed))
 
 
+@kernel
 def _trail(alpha: float, t0: float, decay: float) -> float:
     """Pneumatic trail t = t0·cos(atan(B_t·α)) = t0/sqrt(1 + (B_t α)²), m (MF with C_t = 1, E_t = 0)."""
-    return t0 / math.sqrt(1.0 + (decay * alpha) ** 2)
+    ba = decay * alpha
+    return t0 / math.sqrt(1.0 + ba * ba)
 
 
 class _TyreBase(Component):
@@ -111,8 +123,77 @@ class _TyreBase(Component):
                     f"tyre model '{self.model}': parameter '{name}' = {self.p[name]!r}; must be > 0"
                 )
 
+        self._pv = [float(v) for v in self.kernel_parameters()]
+        self._s = np.zeros(0)   # tyres hold no state (the station owns it): an empty state array
+
+    def kernel_parameters(self) -> list[float]:
+        """The parameter vector of this model's kernels (order: PARAMETERS, then derived values)."""
+        return [self.p[name] for name in self.PARAMETERS]
+
     def initial_state(self) -> np.ndarray:
         return np.zeros(self.n_states)
+
+    def _xs(self, state) -> tuple[float, float]:
+        n = self.n_states
+        return (float(state[0]) if n > 0 else 0.0, float(state[1]) if n > 1 else 0.0)
+
+    def evaluate(self, state, fz, vx, vy, omega, radius) -> TyreOutput:
+        x0, x1 = self._xs(state)
+        return type(self).KERNELS["evaluate"](self._pv, x0, x1, fz, vx, vy, omega, radius)
+
+    def derivative(self, state, fz, vx, vy, omega, radius) -> np.ndarray:
+        if self.n_states == 0:
+            return np.zeros(0)
+        x0, x1 = self._xs(state)
+        d = type(self).KERNELS["rates"](self._pv, x0, x1, fz, vx, vy, omega, radius)
+        return np.array(d[:self.n_states])
+
+
+@kernel
+def _static_rates(p, x0, x1, fz, vx, vy, omega, radius):
+    """State rates of a static tyre (no states)."""
+    return 0.0, 0.0
+
+
+# -- brush -----------------------------------------------------------------------------------------
+@kernel
+def _brush_rates(p, x0, x1, fz, vx, vy, omega, radius):
+    """(dλ'/dt, dβ'/dt), 1/s. p: BrushTyre.PARAMETERS order."""
+    sigma_x, sigma_y = p[5], p[6]
+    vsx = omega * radius - vx
+    avx = abs(vx)
+    dl = (vsx - max(avx, abs(vsx)) * x0) / sigma_x
+    db = (vy - max(avx, abs(vy)) * x1) / sigma_y
+    return dl, db
+
+
+@kernel
+def _brush_evaluate(p, x0, x1, fz, vx, vy, omega, radius):
+    """(fx, fy, mz, slip, slip angle) of the brush tyre at state (λ', β'). p: BrushTyre.PARAMETERS order."""
+    c_lam, c_alpha, mu_s, mu_k, v_st = p[0], p[1], p[2], p[3], p[4]
+    sigma_x, sigma_y, a, damping, v_low, mu_scale, v_min = p[5], p[6], p[7], p[8], p[9], p[10], p[11]
+    fz = max(fz, 0.0)
+    vsx = omega * radius - vx
+    mu = mu_scale * (mu_k + (mu_s - mu_k) * math.exp(-hypot(vsx, vy) / v_st))
+    sx = c_lam * x0 / (3.0 * mu)
+    sy = -c_alpha * x1 / (3.0 * mu)
+    s = hypot(sx, sy)
+    if s < 1.0:
+        k = mu * fz * (3.0 - 3.0 * s + s * s)
+        c = 1.0 - s
+        mz = -a * mu * fz * sy * (c * c * c)
+    else:
+        k = mu * fz / s
+        mz = 0.0
+    fx, fy = k * sx, k * sy
+    w = _low_speed_fade(abs(vx), v_low)
+    if w > 0.0 and damping > 0.0:
+        dl, db = _brush_rates(p, x0, x1, fz, vx, vy, omega, radius)
+        c = w * damping * fz
+        fx += c * sigma_x * dl
+        fy -= c * sigma_y * db
+    fx, fy = _limit(fx, fy, mu_scale * mu_s * max(fz, 0.0))
+    return fx, fy, mz, slip_ratio(vx, omega, radius, v_min), slip_angle(vx, vy, v_min)
 
 
 @register("tyre", "brush")
@@ -155,47 +236,58 @@ class BrushTyre(_TyreBase):
     POSITIVE = ("slip_stiffness", "cornering_stiffness", "mu_static", "mu_sliding", "stribeck_velocity",
                 "relaxation_length_x", "relaxation_length_y", "contact_half_length", "damping_speed")
 
-    def derivative(self, state, fz, vx, vy, omega, radius) -> np.ndarray:
-        lx, by = float(state[0]), float(state[1])
-        return np.array(self._rates(lx, by, vx, vy, omega * radius - vx))
-
-    def _rates(self, lx: float, by: float, vx: float, vy: float, vsx: float) -> tuple[float, float]:
-        """(dλ'/dt, dβ'/dt), 1/s."""
-        avx = abs(vx)
-        dl = (vsx - max(avx, abs(vsx)) * lx) / self.p["relaxation_length_x"]
-        db = (vy - max(avx, abs(vy)) * by) / self.p["relaxation_length_y"]
-        return dl, db
-
-    def evaluate(self, state, fz, vx, vy, omega, radius) -> TyreOutput:
-        p = self.p
-        fz = max(fz, 0.0)
-        lx, by = float(state[0]), float(state[1])
-        vsx = omega * radius - vx
-        mu = p["mu_scale"] * (p["mu_sliding"] + (p["mu_static"] - p["mu_sliding"])
-                              * math.exp(-math.hypot(vsx, vy) / p["stribeck_velocity"]))
-        sx = p["slip_stiffness"] * lx / (3.0 * mu)
-        sy = -p["cornering_stiffness"] * by / (3.0 * mu)
-        s = math.hypot(sx, sy)
-        if s < 1.0:
-            k = mu * fz * (3.0 - 3.0 * s + s * s)
-            mz = -p["contact_half_length"] * mu * fz * sy * (1.0 - s) ** 3
-        else:
-            k = mu * fz / s
-            mz = 0.0
-        fx, fy = k * sx, k * sy
-        w = _low_speed_fade(abs(vx), p["damping_speed"])
-        if w > 0.0 and p["low_speed_damping"] > 0.0:
-            dl, db = self._rates(lx, by, vx, vy, vsx)
-            c = w * p["low_speed_damping"] * fz
-            fx += c * p["relaxation_length_x"] * dl
-            fy -= c * p["relaxation_length_y"] * db
-        fx, fy = _limit(fx, fy, self.friction_bound(fz, vx, vy, omega, radius))
-        v_min = p["v_min"]
-        return fx, fy, mz, slip_ratio(vx, omega, radius, v_min), slip_angle(vx, vy, v_min)
+    KERNELS = {"evaluate": _brush_evaluate, "rates": _brush_rates}
 
     def friction_bound(self, fz, vx, vy, omega, radius) -> float:
         """mu_scale·μ_s·fz, N (static friction: the tread cannot transmit more)."""
         return self.p["mu_scale"] * self.p["mu_static"] * max(fz, 0.0)
+
+
+# -- LuGre ---------------------------------------------------------------------------------------------
+# p: sigma0_x, sigma0_y, sigma1, sigma2, mu_coulomb, mu_static, stribeck_velocity, stribeck_exponent,
+#    damping_speed, pneumatic_trail, trail_decay, mu_scale, v_min, kappa_l   (_LuGreBase.kernel_parameters)
+@kernel
+def _lugre_g(p, vr):
+    """Stribeck curve g(|v_r|) = mu_scale·(μ_c + (μ_s − μ_c)·exp(−(|v_r|/v_s)^α))."""
+    mu_c, mu_s, v_s, expo, mu_scale = p[4], p[5], p[6], p[7], p[11]
+    return mu_scale * (mu_c + (mu_s - mu_c) * math.exp(-(abs(vr) / v_s) ** expo))
+
+
+@kernel
+def _lugre_bristle_rates(p, zx, zy, vrx, vry, wr):
+    """dz/dt = v_r − (σ0 |v_r|/g + κ_L |ωR|)·z, m/s."""
+    vr = hypot(vrx, vry)
+    a = vr / _lugre_g(p, vr)
+    k = p[13] * abs(wr)
+    return vrx - (p[0] * a + k) * zx, vry - (p[1] * a + k) * zy
+
+
+@kernel
+def _lugre_rates(p, x0, x1, fz, vx, vy, omega, radius):
+    wr = omega * radius
+    return _lugre_bristle_rates(p, x0, x1, wr - vx, -vy, wr)
+
+
+@kernel
+def _lugre_evaluate(p, x0, x1, fz, vx, vy, omega, radius):
+    """(fx, fy, mz, slip, slip angle) of the LuGre tyre at bristle state (z_x, z_y)."""
+    sigma0_x, sigma0_y, sigma1, sigma2, mu_s = p[0], p[1], p[2], p[3], p[5]
+    v_d, trail0, decay, mu_scale, v_min = p[8], p[9], p[10], p[11], p[12]
+    fz = max(fz, 0.0)
+    wr = omega * radius
+    vrx, vry = wr - vx, -vy
+    fx = sigma0_x * x0 + sigma2 * vrx
+    fy = sigma0_y * x1 + sigma2 * vry
+    s1 = sigma1 * _low_speed_fade(abs(vx), v_d)
+    if s1 > 0.0:
+        dzx, dzy = _lugre_bristle_rates(p, x0, x1, vrx, vry, wr)
+        fx += s1 * dzx
+        fy += s1 * dzy
+    bound = (mu_scale * mu_s + sigma2 * hypot(omega * radius - vx, vy)) * max(fz, 0.0)
+    fx, fy = _limit(fx * fz, fy * fz, bound)
+    alpha = slip_angle(vx, vy, v_min)
+    mz = -_trail(alpha, trail0, decay) * fy
+    return fx, fy, mz, slip_ratio(vx, omega, radius, v_min), alpha
 
 
 class _LuGreBase(_TyreBase):
@@ -234,53 +326,29 @@ class _LuGreBase(_TyreBase):
     POSITIVE = ("sigma0_x", "sigma0_y", "mu_coulomb", "mu_static", "stribeck_velocity",
                 "stribeck_exponent", "damping_speed")
 
+    KERNELS = {"evaluate": _lugre_evaluate, "rates": _lugre_rates}
+
     def _kappa_l(self) -> float:
         raise NotImplementedError
 
+    def kernel_parameters(self) -> list[float]:
+        """_LUGRE order, then κ_L."""
+        return [self.p[name] for name in self._LUGRE] + [self._kappa_l()]
+
     def g(self, vr: float) -> float:
         """Stribeck curve g(|v_r|), dimensionless (already times mu_scale)."""
-        p = self.p
-        return p["mu_scale"] * (p["mu_coulomb"] + (p["mu_static"] - p["mu_coulomb"])
-                                * math.exp(-(abs(vr) / p["stribeck_velocity"]) ** p["stribeck_exponent"]))
-
-    def _rates(self, zx: float, zy: float, vrx: float, vry: float, wr: float) -> tuple[float, float]:
-        vr = math.hypot(vrx, vry)
-        a = vr / self.g(vr)
-        k = self._kappa_l() * abs(wr)
-        return (vrx - (self.p["sigma0_x"] * a + k) * zx, vry - (self.p["sigma0_y"] * a + k) * zy)
-
-    def derivative(self, state, fz, vx, vy, omega, radius) -> np.ndarray:
-        wr = omega * radius
-        return np.array(self._rates(float(state[0]), float(state[1]), wr - vx, -vy, wr))
-
-    def evaluate(self, state, fz, vx, vy, omega, radius) -> TyreOutput:
-        p = self.p
-        fz = max(fz, 0.0)
-        zx, zy = float(state[0]), float(state[1])
-        wr = omega * radius
-        vrx, vry = wr - vx, -vy
-        fx = p["sigma0_x"] * zx + p["sigma2"] * vrx
-        fy = p["sigma0_y"] * zy + p["sigma2"] * vry
-        s1 = p["sigma1"] * _low_speed_fade(abs(vx), p["damping_speed"])
-        if s1 > 0.0:
-            dzx, dzy = self._rates(zx, zy, vrx, vry, wr)
-            fx += s1 * dzx
-            fy += s1 * dzy
-        fx, fy = _limit(fx * fz, fy * fz, self.friction_bound(fz, vx, vy, omega, radius))
-        alpha = slip_angle(vx, vy, p["v_min"])
-        mz = -_trail(alpha, p["pneumatic_trail"], p["trail_decay"]) * fy
-        return fx, fy, mz, slip_ratio(vx, omega, radius, p["v_min"]), alpha
+        return _lugre_g(self._pv, vr)
 
     def friction_bound(self, fz, vx, vy, omega, radius) -> float:
         """(mu_scale·μ_s + σ2·|v_r|)·fz, N: the largest g plus the viscous term."""
-        vr = math.hypot(omega * radius - vx, vy)
+        vr = hypot(omega * radius - vx, vy)
         return (self.p["mu_scale"] * self.p["mu_static"] + self.p["sigma2"] * vr) * max(fz, 0.0)
 
     def steady_state(self, vx: float, vy: float, omega: float, radius: float) -> tuple[float, float]:
         """Closed-form steady bristle state (z_x, z_y), m (see the class docstring)."""
         wr = omega * radius
         vrx, vry = wr - vx, -vy
-        vr = math.hypot(vrx, vry)
+        vr = hypot(vrx, vry)
         a = vr / self.g(vr)
         k = self._kappa_l() * abs(wr)
         dx, dy = self.p["sigma0_x"] * a + k, self.p["sigma0_y"] * a + k
@@ -309,10 +377,27 @@ class LuGreLumpedTyre(_LuGreBase):
         return 0.0
 
 
+@kernel
 def magic_formula(x: float, b: float, c: float, d: float, e: float) -> float:
     """Pacejka's Magic Formula y = D sin(C atan(Bx − E(Bx − atan Bx)))."""
     bx = b * x
     return d * math.sin(c * math.atan(bx - e * (bx - math.atan(bx))))
+
+
+# p: PacejkaTyre.PARAMETERS order, then B_x, C_x, D_x, E_x, B_y, C_y, D_y, E_y (PacejkaTyre.kernel_parameters)
+@kernel
+def _pacejka_evaluate(p, x0, x1, fz, vx, vy, omega, radius):
+    """(fx, fy, mz, slip, slip angle) of the Magic Formula tyre (static: the state is unused)."""
+    b_xa, c_xa, b_yk, c_yk, trail0, decay, v_min = p[8], p[9], p[10], p[11], p[12], p[13], p[15]
+    fz = max(fz, 0.0)
+    lam = slip_ratio(vx, omega, radius, v_min)
+    alpha = slip_angle(vx, vy, v_min)
+    gx = math.cos(c_xa * math.atan(b_xa * alpha))
+    gy = math.cos(c_yk * math.atan(b_yk * lam))
+    fx = gx * fz * magic_formula(lam, p[16], p[17], p[18], p[19])
+    fy = -gy * fz * magic_formula(alpha, p[20], p[21], p[22], p[23])
+    mz = -_trail(alpha, trail0, decay) * fy
+    return fx, fy, mz, lam, alpha
 
 
 @register("tyre", "pacejka")
@@ -349,6 +434,7 @@ class PacejkaTyre(_TyreBase):
         **_COMMON,
     }
     POSITIVE = ("mu_x", "slip_stiffness", "shape_x", "mu_y", "cornering_stiffness", "shape_y")
+    KERNELS = {"evaluate": _pacejka_evaluate, "rates": _static_rates}
 
     def __init__(self, parameters: Mapping[str, float]):
         super().__init__(parameters)
@@ -371,20 +457,8 @@ class PacejkaTyre(_TyreBase):
         d = p["mu_scale"] * p["mu_y"]
         return p["cornering_stiffness"] / (p["shape_y"] * d), p["shape_y"], d, p["curvature_y"]
 
-    def derivative(self, state, fz, vx, vy, omega, radius) -> np.ndarray:
-        return np.zeros(0)
-
-    def evaluate(self, state, fz, vx, vy, omega, radius) -> TyreOutput:
-        p = self.p
-        fz = max(fz, 0.0)
-        lam = slip_ratio(vx, omega, radius, p["v_min"])
-        alpha = slip_angle(vx, vy, p["v_min"])
-        gx = math.cos(p["combined_c_x"] * math.atan(p["combined_b_x"] * alpha))
-        gy = math.cos(p["combined_c_y"] * math.atan(p["combined_b_y"] * lam))
-        fx = gx * fz * magic_formula(lam, *self.coefficients_x())
-        fy = -gy * fz * magic_formula(alpha, *self.coefficients_y())
-        mz = -_trail(alpha, p["pneumatic_trail"], p["trail_decay"]) * fy
-        return fx, fy, mz, lam, alpha
+    def kernel_parameters(self) -> list[float]:
+        return [self.p[name] for name in self.PARAMETERS] + [*self.coefficients_x(), *self.coefficients_y()]
 
     def friction_bound(self, fz, vx, vy, omega, radius) -> float:
         """mu_scale·max(μ_x, μ_y)·fz, N (|sin| ≤ 1, 0 ≤ G ≤ 1; each component separately)."""
@@ -394,6 +468,20 @@ class PacejkaTyre(_TyreBase):
 def jsbsim_side_coefficient(alpha_deg: float, b: float, c: float, d: float, e: float) -> float:
     """JSBSim's FGLGear side-force coefficient D sin(C atan(Bα − E(Bα − atan Bα))), α in degrees."""
     return magic_formula(alpha_deg, b, c, d, e)
+
+
+# p: CoulombTyre.PARAMETERS order (mu_static, slip_velocity, side B, C, E, mu_scale, v_min)
+@kernel
+def _coulomb_evaluate(p, x0, x1, fz, vx, vy, omega, radius):
+    """(fx, fy, 0, slip, slip angle) of the JSBSim-mimic Coulomb tyre (static)."""
+    mu_static, v_eps, b, c, e, mu_scale, v_min = p[0], p[1], p[2], p[3], p[4], p[5], p[6]
+    fz = max(fz, 0.0)
+    mu = mu_scale * mu_static
+    sat = min(max((omega * radius - vx) / v_eps, -1.0), 1.0)
+    fx = mu * fz * sat
+    alpha = slip_angle(vx, vy, v_min)
+    fy = -fz * magic_formula(math.degrees(alpha), b, c, mu_scale * mu_static, e)
+    return fx, fy, 0.0, slip_ratio(vx, omega, radius, v_min), alpha
 
 
 @register("tyre", "coulomb")
@@ -430,6 +518,7 @@ class CoulombTyre(_TyreBase):
         **_COMMON,
     }
     POSITIVE = ("mu_static", "slip_velocity", "side_stiffness_factor", "side_shape_factor")
+    KERNELS = {"evaluate": _coulomb_evaluate, "rates": _static_rates}
 
     def __init__(self, parameters: Mapping[str, float]):
         super().__init__(parameters)
@@ -443,19 +532,6 @@ class CoulombTyre(_TyreBase):
         p = self.p
         return (p["side_stiffness_factor"], p["side_shape_factor"], p["mu_scale"] * p["mu_static"],
                 p["side_curvature_factor"])
-
-    def derivative(self, state, fz, vx, vy, omega, radius) -> np.ndarray:
-        return np.zeros(0)
-
-    def evaluate(self, state, fz, vx, vy, omega, radius) -> TyreOutput:
-        p = self.p
-        fz = max(fz, 0.0)
-        mu = p["mu_scale"] * p["mu_static"]
-        sat = min(max((omega * radius - vx) / p["slip_velocity"], -1.0), 1.0)
-        fx = mu * fz * sat
-        alpha = slip_angle(vx, vy, p["v_min"])
-        fy = -fz * jsbsim_side_coefficient(math.degrees(alpha), *self.coefficients_y())
-        return fx, fy, 0.0, slip_ratio(vx, omega, radius, p["v_min"]), alpha
 
     def friction_bound(self, fz, vx, vy, omega, radius) -> float:
         """mu_scale·μ_s·fz, N (each component separately: |sat| ≤ 1, |sin| ≤ 1)."""

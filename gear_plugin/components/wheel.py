@@ -19,8 +19,12 @@ elastic energy stored in the tread, which is zero between undeflected states).
 from __future__ import annotations
 
 import math
-from typing import Any
+from typing import Any, Sequence
 
+import numpy as np
+
+from gear_plugin.components import _station as algo
+from gear_plugin.components import kernels
 from gear_plugin.components.base import Component, ComponentError, register
 from gear_plugin.components.tyres import Tyre
 
@@ -59,26 +63,19 @@ class RigidWheel(Component):
         return (-fx * self.p["radius"] + friction_torque) / self.p["inertia"]
 
 
-def _inverse(m: list[list[float]]) -> list[list[float]]:
-    """Inverse of a 1×1, 2×2 or 3×3 matrix by cofactors (the implicit-step matrices are that small)."""
-    n = len(m)
-    if n == 1:
-        return [[1.0 / m[0][0]]]
-    if n == 2:
-        (a, b), (c, d) = m
-        det = a * d - b * c
-        return [[d / det, -b / det], [-c / det, a / det]]
-    (a, b, c), (d, e, f), (g, h, i) = m
-    co = [[e * i - f * h, c * h - b * i, b * f - c * e],
-          [f * g - d * i, a * i - c * g, c * d - a * f],
-          [d * h - e * g, b * g - a * h, a * e - b * d]]
-    det = a * co[0][0] + b * co[1][0] + c * co[2][0]
-    return [[x / det for x in row] for row in co]
+ERROR_TOLERANCE = algo.ERROR_TOLERANCE   # local error of ω per step, as a fraction of (|vx| + ERROR_SPEED)/R
+ERROR_SPEED = algo.ERROR_SPEED           # m/s, speed floor of that tolerance
+MAX_HALVINGS = algo.MAX_HALVINGS         # a sub-step is split into at most 2**6 = 64 pieces
 
 
-ERROR_TOLERANCE = 1e-3   # local error of ω per step, as a fraction of (|vx| + ERROR_SPEED)/R
-ERROR_SPEED = 1.0        # m/s, speed floor of that tolerance
-MAX_HALVINGS = 6         # a sub-step is split into at most 2**6 = 64 pieces
+def _field(container: str, index: int, doc: str) -> property:
+    def get(self):
+        return float(getattr(self, container)[index])
+
+    def set(self, value):
+        getattr(self, container)[index] = float(value)
+
+    return property(get, set, doc=doc)
 
 
 class WheelStation:
@@ -99,10 +96,17 @@ class WheelStation:
          which catches steps across the μ(λ) peak and onto its (explicitly treated) falling branch.
       4. brake.absorb(T_b·|ω⁺|, h); energy accumulators (see module docstring), forces at the new state.
     ``step`` returns the forces averaged over dt (the impulse over dt divided by dt).
+
+    The algorithm is ``_station.station_step`` (written once). ``compiled=None`` (default) runs it
+    compiled (numba, one cached module per model combination, kernels.py) when every component has
+    kernels, else interpreted with the component objects; ``compiled=False`` forces the interpreted
+    path, ``compiled=True`` requires the compiled one. Compiled, the station's state (ω, tyre states,
+    accumulators, records) and the components' states live in one float row (``_W``), the components'
+    attributes being views of it; a :class:`WheelBank` moves the rows of many stations into one array.
     """
 
     def __init__(self, tyre: Tyre, wheel: RigidWheel, brake: Any = None, actuator: Any = None,
-                 antiskid: Any = None):
+                 antiskid: Any = None, compiled: bool | None = None):
         if not 0 <= tyre.n_states <= 2:
             raise ComponentError(f"wheel station: tyre with {tyre.n_states} states; supported: 0, 1 or 2")
         if (brake is None) != (actuator is None):
@@ -110,19 +114,90 @@ class WheelStation:
         if antiskid is not None and brake is None:
             raise ComponentError("wheel station: antiskid given for an unbraked wheel")
         self.tyre, self.wheel, self.brake, self.actuator, self.antiskid = tyre, wheel, brake, actuator, antiskid
+        self._n_states = int(tyre.n_states)
+        self._has_brake, self._has_antiskid = brake is not None, antiskid is not None
+        parts = ((tyre, "tyre"), (actuator, "actuator"), (brake, "brake"), (antiskid, "antiskid"))
+        can = all(kernels.has_kernels(c, k) for c, k in parts)
+        if compiled and not (can and kernels.HAVE_NUMBA):
+            raise ComponentError("wheel station: compiled=True needs numba and kernels for every component; "
+                                 f"without kernels: {[k for c, k in parts if not kernels.has_kernels(c, k)]}")
+        self.compiled = bool(can and kernels.jit_enabled()) if compiled is None else bool(compiled)
+        wp = [wheel.inertia, wheel.radius, wheel.p["rolling_resistance"]]
+        if self.compiled:
+            self._mod = kernels.station_module(tyre, actuator, brake, antiskid)
+            segments = [tyre._pv, [], [], [], [], [], []]
+            if brake is not None:
+                segments[1:5] = [actuator._pv, actuator._s, brake._pv, brake._s]
+            if antiskid is not None:
+                segments[5:7] = [antiskid._pv, antiskid._s]
+            lay = [algo.ROW_FIXED]
+            for seg in segments:
+                lay.append(lay[-1] + len(seg))
+            row = np.zeros(lay[-1])
+            row[algo.ROW_WP:algo.ROW_Y] = wp
+            for a, b, seg in zip(lay, lay[1:], segments):
+                row[a:b] = seg
+            self._lay = np.array(lay, dtype=np.int64)
+            self._adopt(row.reshape(1, -1))
+        else:
+            self._wp, self._y, self._acc, self._rec = wp, [0.0] * 3, [0.0] * 3, [0.0] * algo.N_REC
         self.reset(0.0)
+
+    def _adopt(self, w: np.ndarray) -> None:
+        """Use the one-row array ``w`` (its current content) as this station's row: the station and
+        its components read and write their state there from now on."""
+        self._W = w
+        row = w[0]
+        self._y = row[algo.ROW_Y:algo.ROW_ACC]
+        self._acc = row[algo.ROW_ACC:algo.ROW_REC]
+        self._rec = row[algo.ROW_REC:algo.ROW_FIXED]
+        lay = self._lay
+        if self.brake is not None:
+            self.actuator._s = row[lay[2]:lay[3]]
+            self.brake._s = row[lay[4]:lay[5]]
+        if self.antiskid is not None:
+            self.antiskid._s = row[lay[6]:lay[7]]
 
     def reset(self, omega0: float) -> None:
         """Wheel spin ω0 (rad/s), undeflected tyre, zero energies, components reset."""
-        self.omega = float(omega0)
-        self.state = [float(x) for x in self.tyre.initial_state()]
+        x = [float(v) for v in self.tyre.initial_state()] + [0.0, 0.0]
+        self._y[0], self._y[1], self._y[2] = float(omega0), x[0], x[1]
+        for i in range(3):
+            self._acc[i] = 0.0
+        for i in range(algo.N_REC):
+            self._rec[i] = 0.0
         for c in (self.brake, self.actuator, self.antiskid):
             if c is not None:
                 c.reset()
-        self.brake_heat_j = self.slip_work_j = self.rolling_work_j = 0.0
-        self.fx = self.fy = self.mz = self.slip = self.slip_angle = self.mu = 0.0
-        self.brake_torque = self.clamp_force = self.current = 0.0
-        self.temperature = self.brake.temperature_k if self.brake is not None else math.nan
+
+    omega = _field("_y", algo.OMEGA, "wheel spin ω, rad/s")
+    brake_heat_j = _field("_acc", algo.BRAKE_HEAT, "∫T_b|ω|dt, J")
+    slip_work_j = _field("_acc", algo.SLIP_WORK, "∫−[fx(vx − ωR) + fy·vy]dt, J")
+    rolling_work_j = _field("_acc", algo.ROLLING_WORK, "∫T_rr|ω|dt, J")
+    fx = _field("_rec", algo.FX, "tyre force along the wheel heading at the end of the last step, N")
+    fy = _field("_rec", algo.FY, "lateral tyre force at the end of the last step, N")
+    mz = _field("_rec", algo.MZ, "self-aligning moment at the end of the last step, N·m")
+    slip = _field("_rec", algo.SLIP, "slip ratio at the end of the last step, -")
+    slip_angle = _field("_rec", algo.SLIP_ANGLE, "slip angle at the end of the last step, rad")
+    mu = _field("_rec", algo.MU, "fx/fz at the end of the last step, -")
+    brake_torque = _field("_rec", algo.BRAKE_TORQUE, "applied brake friction torque (≤ capacity), N·m")
+    clamp_force = _field("_rec", algo.CLAMP_FORCE, "actuator clamp force, N")
+    current = _field("_rec", algo.CURRENT, "actuator current after antiskid, A")
+
+    @property
+    def state(self) -> list[float]:
+        """Tyre states."""
+        return [float(self._y[1 + i]) for i in range(self._n_states)]
+
+    @state.setter
+    def state(self, values: Sequence[float]) -> None:
+        for i in range(self._n_states):
+            self._y[1 + i] = float(values[i])
+
+    @property
+    def temperature(self) -> float:
+        """Brake heat-sink temperature, K (NaN without a brake)."""
+        return self.brake.temperature_k if self.brake is not None else math.nan
 
     @property
     def kinetic_energy_j(self) -> float:
@@ -134,104 +209,97 @@ class WheelStation:
         """Advance dt (s) in n_sub sub-steps; return the mean (fx, fy, mz) in N, N, N·m."""
         if not (dt > 0.0 and n_sub >= 1):
             raise ValueError(f"wheel station: need dt > 0 and n_sub >= 1, got dt={dt!r}, n_sub={n_sub!r}")
-        fz = max(fz, 0.0)
-        h = dt / n_sub
-        self._impulse = [0.0, 0.0, 0.0]
-        self._t_roll = self.wheel.rolling_torque(fz)
-        self._tol = ERROR_TOLERANCE * (abs(vx) + ERROR_SPEED) / self.wheel.radius
-        base = self._rates(self.omega, self.state, fz, vx, vy)
-        for _ in range(n_sub):
-            t_brake = self._brake_capacity(brake_current_a, reference_speed_mps, h)
-            base = self._advance(base, fz, vx, vy, h, t_brake, 0)
-        self._record(base[1], fz)
-        return self._impulse[0] / dt, self._impulse[1] / dt, self._impulse[2] / dt
+        if self.compiled:
+            fx, fy, mz, status = self._mod.one_step(
+                self._W, self._lay, self._n_states, self._has_brake, self._has_antiskid, float(fz), float(vx),
+                float(vy), float(brake_current_a), float(reference_speed_mps), float(dt), int(n_sub))
+        else:
+            fx, fy, mz, status = algo.station_step(
+                self.tyre, self.actuator, None, self.brake, None, self.antiskid, None, self._wp, self._y,
+                self._acc, self._rec, self._n_states, self._has_brake, self._has_antiskid, fz, vx, vy,
+                brake_current_a, reference_speed_mps, dt, n_sub)
+        if status != algo.OK:
+            self._raise(status)
+        return fx, fy, mz
 
-    def _advance(self, base, fz: float, vx: float, vy: float, h: float, t_brake: float, depth: int):
-        """One implicit step of length h, halved recursively (≤ MAX_HALVINGS) while its error
-        estimate ½h·|dω/dt(y⁺) − linear prediction| exceeds the tolerance; then book-keeping."""
-        saved = self.omega, self.state
-        new, tau, err = self._implicit_step(base, fz, vx, vy, h, t_brake)
-        if err > self._tol and depth < MAX_HALVINGS:
-            self.omega, self.state = saved
-            mid = self._advance(base, fz, vx, vy, 0.5 * h, t_brake, depth + 1)
-            return self._advance(mid, fz, vx, vy, 0.5 * h, t_brake, depth + 1)
-        self._account(new[1], tau, vx, vy, h, t_brake)
-        return new
-
-    def _account(self, out, tau: float, vx: float, vy: float, h: float, t_brake: float) -> None:
-        """Brake heat, rolling work, slip work and force impulse of one accepted step (at y⁺)."""
-        fx, fy, mz = out[0], out[1], out[2]
-        w = abs(self.omega)
-        t_cap = t_brake + self._t_roll
-        self.brake_torque = abs(tau) * t_brake / t_cap if t_cap > 0.0 else 0.0
-        if self.brake is not None:
-            self.brake.absorb(t_brake * w, h)
-        self.brake_heat_j += t_brake * w * h
-        self.rolling_work_j += self._t_roll * w * h
-        self.slip_work_j -= (fx * (vx - self.omega * self.wheel.radius) + fy * vy) * h
-        self._impulse[0] += fx * h
-        self._impulse[1] += fy * h
-        self._impulse[2] += mz * h
-
-    def _brake_capacity(self, demand_a: float, v_ref: float, h: float) -> float:
-        """Antiskid -> actuator -> brake torque capacity T_b, N·m (0 without a brake)."""
-        if self.brake is None:
-            return 0.0
-        i = demand_a
-        if self.antiskid is not None:
-            i = self.antiskid.current(demand_a, self.omega * self.wheel.radius, v_ref, h)
-        self.current = i
-        self.clamp_force = self.actuator.step(i, h)
-        return max(self.brake.torque_capacity(self.clamp_force), 0.0)
-
-    def _rates(self, omega: float, state: list[float], fz: float, vx: float, vy: float):
-        """(G = [dω/dt without friction, tyre state rates], tyre outputs) at (ω, state)."""
-        r = self.wheel.radius
-        out = self.tyre.evaluate(state, fz, vx, vy, omega, r)
-        g = [-out[0] * r / self.wheel.inertia]
-        if state:
-            g.extend(float(d) for d in self.tyre.derivative(state, fz, vx, vy, omega, r))
-        return g, out
-
-    def _implicit_step(self, base, fz, vx, vy, h, t_brake):
-        """One linearly implicit Euler step with stick/slip friction; returns (new base, τ, error)."""
-        y = [self.omega] + self.state
-        g0 = base[0]
-        n = len(y)
-        m = [[0.0] * n for _ in range(n)]
-        for j in range(n):
-            d = 1e-6 * (1.0 + abs(y[j])) if j == 0 else 1e-7 + 1e-6 * abs(y[j])
-            yp = y[:]
-            yp[j] += d
-            gj = self._rates(yp[0], yp[1:], fz, vx, vy)[0]
-            k = h / d
-            for i in range(n):
-                m[i][j] = -k * (gj[i] - g0[i])
-            m[j][j] = 1.0 + max(m[j][j], 0.0)  # M = I − hJ, diagonal of J clipped to <= 0
-        inv = _inverse(m)
-        a = [h * sum(r * g for r, g in zip(row, g0)) for row in inv]
-        b = [row[0] * h / self.wheel.inertia for row in inv]
-        w_free = y[0] + a[0]
-        t_cap = t_brake + self._t_roll
-        if b[0] <= 0.0:
+    def _raise(self, status: int) -> None:
+        if status == algo.LOST_COMPLIANCE:
             raise FloatingPointError("wheel station: implicit step lost the wheel's positive compliance")
-        tau = -w_free / b[0]
-        stick = abs(tau) <= t_cap
-        if not stick:
-            tau = -math.copysign(t_cap, w_free)
-        dy = [ai + bi * tau for ai, bi in zip(a, b)]
-        # the scheme's linearised friction-free rate at y⁺: G(y) + J_used·Δy = Δy/h − e_ω·τ/I
-        predicted = dy[0] / h - tau / self.wheel.inertia
-        y = [yi + di for yi, di in zip(y, dy)]
-        if stick:
-            y[0] = 0.0
-        self.omega, self.state = y[0], y[1:]
-        new = self._rates(self.omega, self.state, fz, vx, vy)
-        err = 0.0 if stick else 0.5 * h * abs(new[0][0] - predicted)
-        return new, tau, err
+        power, h = float(self._rec[algo.ERR_POWER]), float(self._rec[algo.ERR_H])
+        self.brake.absorb(power, h)   # the brake's own check raises its own message
+        raise ComponentError(f"wheel station: brake absorb refused power_w = {power!r}, dt = {h!r}")
 
-    def _record(self, out, fz: float) -> None:
-        self.fx, self.fy, self.mz, self.slip, self.slip_angle = out
-        self.mu = self.fx / fz if fz > 0.0 else 0.0
-        if self.brake is not None:
-            self.temperature = self.brake.temperature_k
+
+class WheelBank:
+    """Many wheel stations stepped with one compiled call per model combination.
+
+    ``WheelBank(stations)`` moves the rows of the compiled stations into one array per combination
+    (the stations and their components keep working on them: ``station.omega``, ``station.brake.
+    temperature_k`` ... stay valid, and ``station.step`` still steps one wheel); interpreted stations
+    (a component without kernels) are stepped one by one with the same algorithm.
+
+    step(fz, vx, vy, current, v_ref, dt, n_sub) -> (fx, fy, mz)
+        arrays (or sequences) of length n = len(stations), in station order: normal load N, wheel-axes
+        velocity m/s, demanded actuator current A, antiskid reference speed m/s; returns three views
+        of ``out`` (n × 4: mean fx N, mean fy N, mean mz N·m, status), valid until the next step.
+    inputs, step_inputs(dt, n_sub)
+        the n × 5 input array (fz, vx, vy, current, v_ref) to fill in place, and the step on it.
+    record(name) -> ndarray
+        a record of every wheel (``omega``, ``fx``, ``fy``, ``mz``, ``slip``, ``slip_angle``, ``mu``,
+        ``brake_torque``, ``clamp_force``, ``current``, ``brake_heat_j``, ``slip_work_j``,
+        ``rolling_work_j``; ``temperature`` through the stations).
+    """
+
+    _COLUMNS = {"omega": ("_y", algo.OMEGA), "brake_heat_j": ("_acc", algo.BRAKE_HEAT),
+                "slip_work_j": ("_acc", algo.SLIP_WORK), "rolling_work_j": ("_acc", algo.ROLLING_WORK),
+                **{q: ("_rec", i) for q, i in (("fx", algo.FX), ("fy", algo.FY), ("mz", algo.MZ),
+                                               ("slip", algo.SLIP), ("slip_angle", algo.SLIP_ANGLE),
+                                               ("mu", algo.MU), ("brake_torque", algo.BRAKE_TORQUE),
+                                               ("clamp_force", algo.CLAMP_FORCE), ("current", algo.CURRENT))}}
+
+    def __init__(self, stations: Sequence[WheelStation]):
+        self.stations = list(stations)
+        n = len(self.stations)
+        self.inputs = np.zeros((n, 5))
+        self.out = np.zeros((n, 4))
+        groups: dict[tuple, list[int]] = {}
+        self._interpreted: list[int] = []
+        for j, st in enumerate(self.stations):
+            if st.compiled:
+                key = (id(st._mod), st._n_states, st._has_brake, st._has_antiskid, tuple(st._lay))
+                groups.setdefault(key, []).append(j)
+            else:
+                self._interpreted.append(j)
+        self._groups = []
+        for key, members in groups.items():
+            first = self.stations[members[0]]
+            w = np.zeros((len(members), first._W.shape[1]))
+            for k, j in enumerate(members):
+                w[k] = self.stations[j]._W[0]
+            for k, j in enumerate(members):
+                self.stations[j]._adopt(w[k:k + 1])
+            self._groups.append((first._mod.bank_step, w, first._lay, first._n_states, first._has_brake,
+                                 first._has_antiskid, np.array(members, dtype=np.int64)))
+
+    def step(self, fz, vx, vy, current, v_ref, dt: float, n_sub: int):
+        inp = self.inputs
+        inp[:, 0], inp[:, 1], inp[:, 2], inp[:, 3], inp[:, 4] = fz, vx, vy, current, v_ref
+        return self.step_inputs(dt, n_sub)
+
+    def step_inputs(self, dt: float, n_sub: int):
+        if not (dt > 0.0 and n_sub >= 1):
+            raise ValueError(f"wheel bank: need dt > 0 and n_sub >= 1, got dt={dt!r}, n_sub={n_sub!r}")
+        dt, n_sub, inp, out = float(dt), int(n_sub), self.inputs, self.out
+        for fn, w, lay, n_states, has_brake, has_antiskid, idx in self._groups:
+            bad = fn(w, lay, n_states, has_brake, has_antiskid, idx, inp, dt, n_sub, out)
+            if bad >= 0:
+                self.stations[idx[bad]]._raise(int(out[idx[bad], 3]))
+        for j in self._interpreted:
+            out[j, :3] = self.stations[j].step(*inp[j].tolist(), dt, n_sub)
+        return out[:, 0], out[:, 1], out[:, 2]
+
+    def record(self, name: str) -> np.ndarray:
+        if name == "temperature":
+            return np.array([s.temperature for s in self.stations])
+        container, i = self._COLUMNS[name]
+        return np.array([float(getattr(s, container)[i]) for s in self.stations])

@@ -1,0 +1,245 @@
+"""The wheel-station algorithm, written once: interpreted as it is, compiled per model combination.
+
+Run as this module (interpreted), the kernel slots below call the component objects' public
+methods, so any model works (a user plug-in, an FMU): ``tp``, ``ap``, ``bp``, ``kp`` are then the
+tyre, actuator, brake and antiskid objects and the state arguments are unused. ``kernels.station_module``
+writes a copy of this file in which the slot block imports the models' kernels instead (``tp`` ...
+are then parameter vectors, ``as_``, ``bs``, ``ks`` state arrays) and compiles the functions named in
+``COMPILED`` with numba. Keep every function here numba-compilable: floats, ints, tuples and arrays,
+no objects other than through the slots, no allocation in the step.
+
+The algorithm (see ``WheelStation`` in wheel.py for the physics and docs/tyres_wheel.md §3), per sub-step h:
+antiskid -> actuator -> brake capacity; linearly implicit Euler on y = [ω, tyre states] with a
+forward-difference Jacobian, stick/slip friction torque and error-controlled step halving; brake heat
+and energy accumulators per accepted piece; the records after the last sub-step.
+"""
+import math
+
+ERROR_TOLERANCE = 1e-3   # local error of ω per step, as a fraction of (|vx| + ERROR_SPEED)/R
+ERROR_SPEED = 1.0        # m/s, speed floor of that tolerance
+MAX_HALVINGS = 6         # a sub-step is split into at most 2**6 = 64 pieces
+
+# wheel parameters wp, state y, accumulators acc, records rec (indices)
+INERTIA, RADIUS, ROLLING = 0, 1, 2
+OMEGA, X0, X1 = 0, 1, 2
+BRAKE_HEAT, SLIP_WORK, ROLLING_WORK = 0, 1, 2
+FX, FY, MZ, SLIP, SLIP_ANGLE, MU, BRAKE_TORQUE, CLAMP_FORCE, CURRENT, ERR_POWER, ERR_H = range(11)
+N_REC = 11
+# bank row layout: [wp 3 | y 3 | acc 3 | rec N_REC | tyre p | actuator p | actuator s | brake p | brake s | antiskid p | antiskid s]
+ROW_WP, ROW_Y, ROW_ACC, ROW_REC, ROW_FIXED = 0, 3, 6, 9, 9 + N_REC
+# status codes returned by station_step
+OK, LOST_COMPLIANCE, BAD_BRAKE_POWER = 0, 1, 2
+
+COMPILED = ("tyre_g", "implicit_step", "station_step", "row_step", "one_step", "bank_step")
+
+# <kernel-slots>
+def tyre_evaluate(p, x0, x1, fz, vx, vy, omega, radius):
+    return p.evaluate([x0, x1][:p.n_states], fz, vx, vy, omega, radius)
+
+
+def tyre_rates(p, x0, x1, fz, vx, vy, omega, radius):
+    n = p.n_states
+    if n == 0:
+        return 0.0, 0.0
+    d = p.derivative([x0, x1][:n], fz, vx, vy, omega, radius)
+    return float(d[0]), (float(d[1]) if n > 1 else 0.0)
+
+
+def actuator_step(p, s, current_a, dt):
+    return p.step(current_a, dt)
+
+
+def brake_capacity(p, s, clamp_force_n):
+    return p.torque_capacity(clamp_force_n)
+
+
+def brake_absorb(p, s, power_w, dt):
+    p.absorb(power_w, dt)
+    return 0
+
+
+def antiskid_current(p, s, demand_current_a, wheel_speed_mps, reference_speed_mps, dt):
+    return p.current(demand_current_a, wheel_speed_mps, reference_speed_mps, dt)
+# </kernel-slots>
+
+
+def tyre_g(tp, n_states, omega, x0, x1, fz, vx, vy, radius, inertia):
+    """G = [−fx·R/I, tyre state rates] and the tyre outputs (fx, fy, mz, slip, slip angle) at y."""
+    fx, fy, mz, slip, alpha = tyre_evaluate(tp, x0, x1, fz, vx, vy, omega, radius)
+    d0, d1 = 0.0, 0.0
+    if n_states > 0:
+        d0, d1 = tyre_rates(tp, x0, x1, fz, vx, vy, omega, radius)
+    return -fx * radius / inertia, d0, d1, fx, fy, mz, slip, alpha
+
+
+def implicit_step(tp, n_states, y0, y1, y2, g0, g1, g2, fz, vx, vy, h, t_cap, radius, inertia):
+    """One linearly implicit Euler step with stick/slip friction from y = (ω, x0, x1) with G(y) = g.
+
+    (I − hJ)·Δy = h·(G(y) + e_ω·τ/I), J by forward differences, positive diagonal entries of J
+    clipped to 0; Δy = a + b·τ; stick if the τ giving ω⁺ = 0 has |τ| ≤ t_cap, else τ = −t_cap·sign(ω + a_ω).
+    Returns (ω⁺, x0⁺, x1⁺, τ, predicted dω/dt at y⁺ (linear), stick, b_ω).
+    """
+    n = n_states + 1
+    # columns of M = I − hJ (m_ij, row i, column j)
+    m00 = m01 = m02 = m10 = m11 = m12 = m20 = m21 = m22 = 0.0
+    for j in range(n):
+        if j == 0:
+            d = 1e-6 * (1.0 + abs(y0))
+            q0, q1, q2 = tyre_g(tp, n_states, y0 + d, y1, y2, fz, vx, vy, radius, inertia)[:3]
+        elif j == 1:
+            d = 1e-7 + 1e-6 * abs(y1)
+            q0, q1, q2 = tyre_g(tp, n_states, y0, y1 + d, y2, fz, vx, vy, radius, inertia)[:3]
+        else:
+            d = 1e-7 + 1e-6 * abs(y2)
+            q0, q1, q2 = tyre_g(tp, n_states, y0, y1, y2 + d, fz, vx, vy, radius, inertia)[:3]
+        k = h / d
+        c0, c1, c2 = -k * (q0 - g0), -k * (q1 - g1), -k * (q2 - g2)
+        if j == 0:
+            m00, m10, m20 = 1.0 + max(c0, 0.0), c1, c2
+        elif j == 1:
+            m01, m11, m21 = c0, 1.0 + max(c1, 0.0), c2
+        else:
+            m02, m12, m22 = c0, c1, 1.0 + max(c2, 0.0)
+    # inverse by cofactors (1×1, 2×2, 3×3); only its rows times g and its first column are needed
+    if n == 1:
+        i00 = 1.0 / m00
+        i01 = i02 = i10 = i11 = i12 = i20 = i21 = i22 = 0.0
+    elif n == 2:
+        det = m00 * m11 - m01 * m10
+        i00, i01, i10, i11 = m11 / det, -m01 / det, -m10 / det, m00 / det
+        i02 = i12 = i20 = i21 = i22 = 0.0
+    else:
+        co00, co01, co02 = m11 * m22 - m12 * m21, m02 * m21 - m01 * m22, m01 * m12 - m02 * m11
+        co10, co11, co12 = m12 * m20 - m10 * m22, m00 * m22 - m02 * m20, m02 * m10 - m00 * m12
+        co20, co21, co22 = m10 * m21 - m11 * m20, m01 * m20 - m00 * m21, m00 * m11 - m01 * m10
+        det = m00 * co00 + m01 * co10 + m02 * co20
+        i00, i01, i02 = co00 / det, co01 / det, co02 / det
+        i10, i11, i12 = co10 / det, co11 / det, co12 / det
+        i20, i21, i22 = co20 / det, co21 / det, co22 / det
+    a0 = h * (i00 * g0 + i01 * g1 + i02 * g2)
+    a1 = h * (i10 * g0 + i11 * g1 + i12 * g2)
+    a2 = h * (i20 * g0 + i21 * g1 + i22 * g2)
+    b0, b1, b2 = i00 * h / inertia, i10 * h / inertia, i20 * h / inertia
+    w_free = y0 + a0
+    if b0 <= 0.0:
+        return y0, y1, y2, 0.0, 0.0, False, b0
+    tau = -w_free / b0
+    stick = abs(tau) <= t_cap
+    if not stick:
+        tau = -math.copysign(t_cap, w_free)
+    dy0, dy1, dy2 = a0 + b0 * tau, a1 + b1 * tau, a2 + b2 * tau
+    # the scheme's linearised friction-free rate at y⁺: G(y) + J_used·Δy = Δy/h − e_ω·τ/I
+    predicted = dy0 / h - tau / inertia
+    w_new = 0.0 if stick else y0 + dy0
+    if n_states == 0:
+        return w_new, y1, y2, tau, predicted, stick, b0
+    if n_states == 1:
+        return w_new, y1 + dy1, y2, tau, predicted, stick, b0
+    return w_new, y1 + dy1, y2 + dy2, tau, predicted, stick, b0
+
+
+def station_step(tp, ap, as_, bp, bs, kp, ks, wp, y, acc, rec, n_states, has_brake, has_antiskid,
+                 fz, vx, vy, demand_a, v_ref, dt, n_sub):
+    """Advance one wheel dt (s) in n_sub sub-steps; returns (mean fx, mean fy, mean mz, status)."""
+    fz = max(fz, 0.0)
+    inertia, radius = wp[INERTIA], wp[RADIUS]
+    h = dt / n_sub
+    t_roll = wp[ROLLING] * max(fz, 0.0) * radius
+    tol = ERROR_TOLERANCE * (abs(vx) + ERROR_SPEED) / radius
+    imp_x = imp_y = imp_z = 0.0
+    y0, y1, y2 = y[OMEGA], y[X0], y[X1]
+    g0, g1, g2, fx, fy, mz, slip, alpha = tyre_g(tp, n_states, y0, y1, y2, fz, vx, vy, radius, inertia)
+    heat, slip_work, rolling_work = acc[BRAKE_HEAT], acc[SLIP_WORK], acc[ROLLING_WORK]
+    brake_torque = rec[BRAKE_TORQUE]
+    full = 1 << MAX_HALVINGS
+    status = OK
+    for _ in range(n_sub):
+        t_brake = 0.0
+        if has_brake:
+            i = demand_a
+            if has_antiskid:
+                i = antiskid_current(kp, ks, demand_a, y0 * radius, v_ref, h)
+            rec[CURRENT] = i
+            clamp = actuator_step(ap, as_, i, h)
+            rec[CLAMP_FORCE] = clamp
+            t_brake = max(brake_capacity(bp, bs, clamp), 0.0)
+        t_cap = t_brake + t_roll
+        # pieces of length h/2^depth, depth-first (the order of recursive halving): pos counts
+        # pieces of the finest size done so far; after a piece, the next one's depth is the level
+        # at which pos starts a right half
+        pos, depth, hp = 0, 0, h
+        while pos < full:
+            w1, z1, z2, tau, predicted, stick, b0 = implicit_step(
+                tp, n_states, y0, y1, y2, g0, g1, g2, fz, vx, vy, hp, t_cap, radius, inertia)
+            if b0 <= 0.0:
+                status = LOST_COMPLIANCE
+                break
+            n0, n1, n2, ofx, ofy, omz, oslip, oalpha = tyre_g(tp, n_states, w1, z1, z2, fz, vx, vy, radius, inertia)
+            err = 0.0 if stick else 0.5 * hp * abs(n0 - predicted)
+            if err > tol and depth < MAX_HALVINGS:
+                depth += 1
+                hp *= 0.5
+                continue
+            # accept: book-keeping at y⁺
+            y0, y1, y2 = w1, z1, z2
+            g0, g1, g2, fx, fy, mz, slip, alpha = n0, n1, n2, ofx, ofy, omz, oslip, oalpha
+            w = abs(y0)
+            brake_torque = abs(tau) * t_brake / t_cap if t_cap > 0.0 else 0.0
+            if has_brake:
+                power = t_brake * w
+                if brake_absorb(bp, bs, power, hp) != 0:   # a kernel's invalid-power status
+                    rec[ERR_POWER], rec[ERR_H] = power, hp
+                    status = BAD_BRAKE_POWER
+                    break
+            heat += t_brake * w * hp
+            rolling_work += t_roll * w * hp
+            slip_work -= (fx * (vx - y0 * radius) + fy * vy) * hp
+            imp_x += fx * hp
+            imp_y += fy * hp
+            imp_z += mz * hp
+            pos += 1 << (MAX_HALVINGS - depth)
+            if pos < full:
+                tz = 0
+                while (pos >> tz) & 1 == 0:
+                    tz += 1
+                depth = MAX_HALVINGS - tz
+                hp = h
+                for _k in range(depth):
+                    hp *= 0.5
+        if status != OK:
+            break
+    y[OMEGA], y[X0], y[X1] = y0, y1, y2
+    acc[BRAKE_HEAT], acc[SLIP_WORK], acc[ROLLING_WORK] = heat, slip_work, rolling_work
+    rec[FX], rec[FY], rec[MZ], rec[SLIP], rec[SLIP_ANGLE] = fx, fy, mz, slip, alpha
+    rec[MU] = fx / fz if fz > 0.0 else 0.0
+    rec[BRAKE_TORQUE] = brake_torque
+    return imp_x / dt, imp_y / dt, imp_z / dt, status
+
+
+def row_step(row, lay, n_states, has_brake, has_antiskid, fz, vx, vy, demand_a, v_ref, dt, n_sub):
+    """station_step on one bank row (see the row layout above; lay = column offsets of tyre p,
+    actuator p, actuator s, brake p, brake s, antiskid p, antiskid s, end of row)."""
+    return station_step(
+        row[lay[0]:lay[1]], row[lay[1]:lay[2]], row[lay[2]:lay[3]], row[lay[3]:lay[4]],
+        row[lay[4]:lay[5]], row[lay[5]:lay[6]], row[lay[6]:lay[7]],
+        row[ROW_WP:ROW_Y], row[ROW_Y:ROW_ACC], row[ROW_ACC:ROW_REC], row[ROW_REC:ROW_FIXED],
+        n_states, has_brake, has_antiskid, fz, vx, vy, demand_a, v_ref, dt, n_sub)
+
+
+def one_step(W, lay, n_states, has_brake, has_antiskid, fz, vx, vy, demand_a, v_ref, dt, n_sub):
+    """row_step on the single row of W (a WheelStation on its own)."""
+    return row_step(W[0], lay, n_states, has_brake, has_antiskid, fz, vx, vy, demand_a, v_ref, dt, n_sub)
+
+
+def bank_step(W, lay, n_states, has_brake, has_antiskid, idx, inp, dt, n_sub, out):
+    """Step every row k of W (one wheel each): inputs inp[idx[k]] = (fz, vx, vy, demand current,
+    reference speed), outputs out[idx[k]] = (mean fx, mean fy, mean mz, status). Returns the first
+    k whose status is not OK, or -1 (the rows after it are not stepped)."""
+    for k in range(W.shape[0]):
+        j = idx[k]
+        fx, fy, mz, status = row_step(W[k], lay, n_states, has_brake, has_antiskid,
+                                      inp[j, 0], inp[j, 1], inp[j, 2], inp[j, 3], inp[j, 4], dt, n_sub)
+        out[j, 0], out[j, 1], out[j, 2], out[j, 3] = fx, fy, mz, status
+        if status != OK:
+            return k
+    return -1
