@@ -22,11 +22,13 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+import numpy as np
+
 from lxml import etree
 
 from gear_plugin import units
 from gear_plugin.components.base import build
-from gear_plugin.components.wheel import WheelStation
+from gear_plugin.components.wheel import WheelBank, WheelStation
 from gear_plugin.errors import SimulationError as DivergenceError
 from gear_plugin.fmi import build_fmu_component, is_fmu_variant
 from gear_plugin.fdm.model import AircraftModel, body_to_ned, slug
@@ -132,7 +134,6 @@ class DetailedGear:
         index = {c.name: c.index for c in aircraft.contacts}
         self.weight_n = units.lbf_to_n(aircraft.fdm["inertia/weight-lbs"])
         self._gr = aircraft.fdm.get_ground_reactions()
-        self._peak_temperature: dict[str, float] = {}
         self._at_onset: dict[str, float] | None = None
         for unit in self.system.units:
             for k, offset in enumerate(unit.wheel_offsets_m()):
@@ -143,8 +144,15 @@ class DetailedGear:
                 self.wheels.append(Wheel(f"{slug(unit.contact)}_{k}", unit, index[unit.contact],
                                          offset / units.INCH, station, steering))
         self._bind(p)
-        self._channel_keys = [(f"{w.name}_{q}" + (f"_{RECORD_UNITS[q]}" if RECORD_UNITS[q] else ""), w.station, q)
-                              for w in self.wheels for q in RECORDED]
+        self.bank = WheelBank([w.station for w in self.wheels])
+        n = len(self.wheels)
+        self._side = [0 if w.unit.brake_command == "left" else 1 for w in self.wheels]
+        self._full_current = [self._current_at_full(w.station) for w in self.wheels]
+        self._radius = np.array([w.station.wheel.radius for w in self.wheels])
+        self._heading, self._contact = np.zeros((n, 2)), np.zeros((n, 3))
+        self._peak = np.array([w.station.temperature for w in self.wheels])  # NaN for unbraked wheels
+        self._channel_keys = [f"{w.name}_{q}" + (f"_{RECORD_UNITS[q]}" if RECORD_UNITS[q] else "")
+                              for q in RECORDED for w in self.wheels]
 
     def _part(self, unit: UnitSpec, kind: str, name: str):
         """Build one component of wheel ``name``; remember those with a close() (FMU instances)."""
@@ -176,43 +184,52 @@ class DetailedGear:
         phi, theta, psi = (n.get_double_value() for n in self._euler)
         cgx, cgy, cgz = (n.get_double_value() for n in self._cg)
         dcm = body_to_ned(phi, theta, psi)
-        t = self.ac.time_s()
         steer_cmd = math.radians(self.sc.controls.nose_steering_deg)
         if self._at_onset is None and max(demand) > 0.0:
             self._at_onset = self._energies()
-        for wheel, h in zip(self.wheels, self._h):
+        inp, headings, contacts = self.bank.inputs, self._heading, self._contact
+        for k, (wheel, h) in enumerate(zip(self.wheels, self._h)):
             gx, gy, gz = (n.get_double_value() for n in h["pos"])
-            comp_ft = h["comp"].get_double_value()
+            zc = gz + 12.0 * h["comp"].get_double_value()
+            contacts[k] = (gx, gy + wheel.offset_in, zc)
             # contact point relative to the CG, body axes (x fwd, y right, z down), ft
-            rx, ry = -(gx - cgx) / 12.0, (gy + wheel.offset_in - cgy) / 12.0
-            rz = -(gz + 12.0 * comp_ft - cgz) / 12.0
+            rx, ry, rz = -(gx - cgx) / 12.0, (gy + wheel.offset_in - cgy) / 12.0, -(zc - cgz) / 12.0
             vcx, vcy, vcz = u + qr * rz - rr * ry, v + rr * rx - pr * rz, w + pr * ry - qr * rx
             v_n = units.ft_to_m(dcm[0][0] * vcx + dcm[0][1] * vcy + dcm[0][2] * vcz)
             v_e = units.ft_to_m(dcm[1][0] * vcx + dcm[1][1] * vcy + dcm[1][2] * vcz)
             delta = wheel.steering.step(steer_cmd, dt) if wheel.steering is not None else 0.0
             c, s = math.cos(psi + delta), math.sin(psi + delta)
-            vx, vy = v_n * c + v_e * s, -v_n * s + v_e * c
-            fz = -units.lbf_to_n(h["unit"].get_body_z_force()) / wheel.unit.wheels
-            station = wheel.station
-            side = 0 if wheel.unit.brake_command == "left" else 1
-            current = demand[side] * self._current_at_full(station)
-            fx, fy, _ = station.step(fz, vx, vy, current, vx, dt, self.sc.gear.substeps)
-            self._guard(wheel, fz, vx, t)
-            if station.brake is not None:
-                peak = self._peak_temperature.get(wheel.name, station.temperature)
-                self._peak_temperature[wheel.name] = max(peak, station.temperature)
-            fn_lbf, fe_lbf = units.n_to_lbf(fx * c - fy * s), units.n_to_lbf(fx * s + fy * c)
-            h["force"][0].set_double_value(fn_lbf)
-            h["force"][1].set_double_value(fe_lbf)
-            h["loc"][0].set_double_value(gx)
-            h["loc"][1].set_double_value(gy + wheel.offset_in)
-            h["loc"][2].set_double_value(gz + 12.0 * comp_ft)
+            headings[k] = (c, s)
+            vx = v_n * c + v_e * s
+            inp[k] = (-units.lbf_to_n(h["unit"].get_body_z_force()) / wheel.unit.wheels, vx,
+                      -v_n * s + v_e * c, demand[self._side[k]] * self._full_current[k], vx)
+        fx, fy, _ = self.bank.step_inputs(dt, self.sc.gear.substeps)
+        self._guard_all(inp, fx, fy)
+        np.maximum(self._peak, self.bank.record("temperature"), out=self._peak)
+        f_n = units.n_to_lbf(1.0) * (fx * headings[:, 0] - fy * headings[:, 1])
+        f_e = units.n_to_lbf(1.0) * (fx * headings[:, 1] + fy * headings[:, 0])
+        for k, h in enumerate(self._h):
+            h["force"][0].set_double_value(f_n[k])
+            h["force"][1].set_double_value(f_e[k])
+            for node, value in zip(h["loc"], contacts[k]):
+                node.set_double_value(value)
 
     def _current_at_full(self, station: WheelStation) -> float:
         if station.actuator is None:
             return 0.0
         i = self.sc.gear.brake_current_a
         return station.actuator.max_current_a if i is None else i
+
+    def _guard_all(self, inp: np.ndarray, fx: np.ndarray, fy: np.ndarray) -> None:
+        """Cheap all-wheel screen; on a suspect wheel the per-wheel guard names it."""
+        omega, fz = self.bank.record("omega"), inp[:, 0]
+        finite = math.isfinite(float(omega.sum() + fx.sum() + fy.sum() + fz.sum()))
+        if finite and fz.max() <= OVERLOAD_FACTOR * self.weight_n and \
+                (np.abs(omega) <= 1.5 * np.abs(inp[:, 1]) / self._radius + RUNAWAY_MARGIN_RADPS).all():
+            return
+        t = self.ac.time_s()
+        for wheel, (fz_k, vx_k) in zip(self.wheels, inp[:, :2].tolist()):
+            self._guard(wheel, fz_k, vx_k, t)
 
     def _guard(self, wheel: Wheel, fz: float, vx: float, t: float) -> None:
         st = wheel.station
@@ -229,7 +246,8 @@ class DetailedGear:
 
     # -- records ------------------------------------------------------------------------------------
     def channels(self) -> dict[str, float]:
-        return {key: getattr(station, q) for key, station, q in self._channel_keys}
+        values = np.concatenate([self.bank.record(q) for q in RECORDED]).tolist()
+        return dict(zip(self._channel_keys, values))
 
     def summary(self) -> dict:
         braked = [w for w in self.wheels if w.station.brake is not None]
@@ -241,7 +259,8 @@ class DetailedGear:
             } for w in self.wheels},
             "brake_energy_j": {w.name: w.station.brake.energy_j for w in braked},
             "brake_rated_energy_j": {w.name: w.station.brake.p["rated_energy"] for w in braked},
-            "peak_brake_temperature_k": dict(self._peak_temperature),
+            "peak_brake_temperature_k": {w.name: float(self._peak[k]) for k, w in enumerate(self.wheels)
+                                         if w.station.brake is not None},
             "energy_j": self._energies(),
             "energy_after_onset_j": self._since_onset(),
         }

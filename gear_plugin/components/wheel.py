@@ -298,8 +298,16 @@ class WheelBank:
             out[j, :3] = self.stations[j].step(*inp[j].tolist(), dt, n_sub)
         return out[:, 0], out[:, 1], out[:, 2]
 
+    _ROW_START = {"_y": algo.ROW_Y, "_acc": algo.ROW_ACC, "_rec": algo.ROW_REC}
+
     def record(self, name: str) -> np.ndarray:
         if name == "temperature":
             return np.array([s.temperature for s in self.stations])
         container, i = self._COLUMNS[name]
-        return np.array([float(getattr(s, container)[i]) for s in self.stations])
+        col = self._ROW_START[container] + i
+        values = np.empty(len(self.stations))
+        for group in self._groups:  # compiled stations: one column of the group's row array
+            values[group[-1]] = group[1][:, col]
+        for j in self._interpreted:
+            values[j] = getattr(self.stations[j], container)[i]
+        return values
