@@ -64,7 +64,7 @@ class Simulation:
             self.close()
             raise
         ab = scenario.autobrake
-        self.autobrake = RtoAutobrake(ab.thrust_drop_fraction, ab.arm_speed_mps, ab.demand)
+        self.autobrake = RtoAutobrake(ab.thrust_drop_fraction, ab.arm_speed_mps, ab.demand, ab.mode == "rto")
 
     def _bind(self) -> None:
         p = self.aircraft.props

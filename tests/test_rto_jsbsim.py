@@ -137,3 +137,13 @@ def test_wind_from_left_and_right_mirror():
     assert right["max_abs_lateral_accel_cg_mps2"] == pytest.approx(left["max_abs_lateral_accel_cg_mps2"], rel=1e-3)
     # 2e-4: the Eötvös effect of Earth rotation on the eastward / westward drift (vertical Coriolis)
     assert right["accelerate_stop_distance_m"] == pytest.approx(left["accelerate_stop_distance_m"], rel=1e-3)
+
+
+def test_autobrake_off_coasts_to_the_time_limit():
+    r = run_scenario(CALM, overrides=["autobrake.mode=off", "engines.cut_times_s=[12.0,12.0]", "simulation.time_limit_s=60"],
+                     progress=False, plots=False)
+    s = r.summary
+    assert s["brake_onset_time_s"] is None and not s["stopped"] and s["end_reason"] == "time_limit"
+    assert float(np.max(r.timeseries["brake_demand"])) == 0.0
+    asd = next(c for c in s["checks"] if c["name"] == "accelerate_stop_distance")
+    assert asd["value"] is None and asd["passed"] is False

@@ -16,11 +16,13 @@ class RtoAutobrake:
     thrust_drop_fraction  f_drop, -   (engage when thrust falls by this fraction of its peak)
     arm_speed_mps         m/s         (no engagement below this ground speed)
     demand                -           (brake demand once engaged, 1 = maximum braking)
+    enabled               False: the autobrake is off and never engages
     """
 
     thrust_drop_fraction: float
     arm_speed_mps: float
     demand: float
+    enabled: bool = True
     engaged_at_s: float | None = field(default=None, init=False)
     _peak_thrust_n: float = field(default=0.0, init=False)
 
@@ -28,6 +30,6 @@ class RtoAutobrake:
         """Return the brake demand for this step."""
         self._peak_thrust_n = max(self._peak_thrust_n, total_thrust_n)
         falling = total_thrust_n < (1.0 - self.thrust_drop_fraction) * self._peak_thrust_n
-        if self.engaged_at_s is None and falling and ground_speed_mps > self.arm_speed_mps:
+        if self.enabled and self.engaged_at_s is None and falling and ground_speed_mps > self.arm_speed_mps:
             self.engaged_at_s = time_s
         return self.demand if self.engaged_at_s is not None else 0.0
