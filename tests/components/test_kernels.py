@@ -11,7 +11,7 @@ from gear_plugin.components import kernels
 from gear_plugin.components.base import _MODELS, Component, ComponentError, build, register
 from gear_plugin.components.rig import run_rig
 from gear_plugin.components.wheel import WheelBank, WheelStation
-from tests.components.fakes import FakeActuator
+from .fakes import FakeActuator
 
 pytestmark = pytest.mark.skipif(not kernels.jit_enabled(), reason="numba not available or disabled")
 
