@@ -33,7 +33,7 @@ from gear_plugin.errors import SimulationError as DivergenceError
 from gear_plugin.fmi import build_fmu_component, is_fmu_variant
 from gear_plugin.fdm.model import AircraftModel, body_to_ned, slug
 from gear_plugin.gear_system import GearSystem, UnitSpec, load_gear_system
-from gear_plugin.scenario import Scenario
+from gear_plugin.scenario import Scenario, ScenarioError
 
 RUNAWAY_MARGIN_RADPS = 20.0   # ω above (|v_contact|/R)·1.5 + this is a runaway
 OVERLOAD_FACTOR = 5.0         # fz of one unit above this × aircraft weight is divergence
@@ -51,6 +51,7 @@ class Wheel:
     unit: UnitSpec
     index: int                 # JSBSim gear/unit[index]
     offset_in: float           # lateral offset of the wheel centre from the contact, in
+    force: str                 # its <external_reactions> force
     station: WheelStation
     steering: object | None = None
 
@@ -99,8 +100,6 @@ class DetailedGear:
         self.system = load_gear_system(self.sc.gear.system, root)
         unknown = sorted(set(self.sc.gear.units) - {u.contact for u in self.system.units})
         if unknown:
-            from gear_plugin.scenario import ScenarioError
-
             raise ScenarioError(f"scenario {self.sc.name}: gear.units names {unknown}, not units of the gear system; "
                                 f"allowed: {[u.contact for u in self.system.units]}")
         contacts = {c.get("name"): c for c in root.findall("./ground_reactions/contact")}
@@ -141,8 +140,8 @@ class DetailedGear:
                 station = WheelStation(*(self._part(unit, kind, name)
                                          for kind in ("tyre", "wheel", "brake", "actuator", "antiskid")))
                 steering = self._part(unit, "steering", name)
-                self.wheels.append(Wheel(f"{slug(unit.contact)}_{k}", unit, index[unit.contact],
-                                         offset / units.INCH, station, steering))
+                self.wheels.append(Wheel(name, unit, index[unit.contact], offset / units.INCH,
+                                         self._force_name(unit, k), station, steering))
         self._bind(p)
         self.bank = WheelBank([w.station for w in self.wheels])
         n = len(self.wheels)
@@ -167,7 +166,7 @@ class DetailedGear:
         self._cg = [p.node(f"inertia/cg-{a}-in") for a in "xyz"]
         self._h = []
         for w in self.wheels:
-            i, f = w.index, f"external_reactions/{self._force_name(w.unit, int(w.name.rsplit('_', 1)[1]))}"
+            i, f = w.index, f"external_reactions/{w.force}"
             p.set(f"{f}/magnitude", 1.0)
             self._h.append(dict(
                 pos=[p.node(f"gear/unit[{i}]/{a}-position") for a in "xyz"],

@@ -110,7 +110,7 @@ def test_divergence_guard_names_wheel_quantity_time(omega, fz, message):
     gear = DetailedGear.__new__(DetailedGear)
     gear.weight_n = 73_500 * 9.80665
     unit = UnitSpec(contact="LEFT_MAIN", wheel="a320_main", tyre="lugre")
-    wheel = Wheel("left_main_0", unit, 1, 0.0, _Station(omega))
+    wheel = Wheel("left_main_0", unit, 1, 0.0, "gp_tyre_left_main_0", _Station(omega))
     with pytest.raises(SimulationError, match=re.escape(message)):
         gear._guard(wheel, fz, 30.0, 12.5)
 
