@@ -51,7 +51,7 @@ def wet_accelerate_stop_distance_m(sc: Scenario, summary: dict, ts: dict[str, np
         return None
     t, v = ts["time_s"], ts["ground_speed_mps"]
     i_on = int(np.searchsorted(t, summary["brake_onset_time_s"]))
-    eta = ANTISKID_EFFICIENCY.get(_antiskid(sc, summary))
+    eta = ANTISKID_EFFICIENCY.get(_antiskid(summary))
     if eta is None:
         return None
     m = summary["mass_kg"]
@@ -64,7 +64,7 @@ def wet_accelerate_stop_distance_m(sc: Scenario, summary: dict, ts: dict[str, np
     return float(ts["along_cg_m"][i_on] - ts["along_cg_m"][0]) + dist + 2.0 * summary["v1_mps"]
 
 
-def _antiskid(sc: Scenario, summary: dict) -> str:
+def _antiskid(summary: dict) -> str:
     wheels = summary.get("wheels")
     if not wheels:
         return JSBSIM_ANTISKID

@@ -147,3 +147,14 @@ def test_autobrake_off_coasts_to_the_time_limit():
     assert float(np.max(r.timeseries["brake_demand"])) == 0.0
     asd = next(c for c in s["checks"] if c["name"] == "accelerate_stop_distance")
     assert asd["value"] is None and asd["passed"] is False
+
+
+def test_wet_runway_check_uses_far_wet_coefficient():
+    """FAR 25.109(c)(1) table at 200 psi and 100 kt: μ = a + b + c + d; the wet ASD exceeds the dry one."""
+    from gear_plugin.checks import wet_braking_mu
+
+    assert float(wet_braking_mu(100 * 1852 / 3600, 200.0)) == pytest.approx(-0.0331 + 0.252 - 0.658 + 0.692)
+    assert float(wet_braking_mu(0.0, 150.0)) == pytest.approx(0.5 * (0.804 + 0.692))  # linear in pressure
+    r = run_scenario(CALM, overrides=["runway.surface=wet"], progress=False, plots=False)
+    wet = next(c for c in r.summary["checks"] if c["name"] == "wet_accelerate_stop_distance")
+    assert wet["value"] >= r.summary["far_asd_m"] and wet["passed"] == (wet["value"] <= wet["limit"])
