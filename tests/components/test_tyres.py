@@ -40,7 +40,9 @@ def settle(tyre, fz, vx, vy, omega, t_end=None, state=None):
         rates.append(abs((tyre.derivative(xp, fz, vx, vy, omega, R)[j] - d0[j]) / eps))
     if max(rates) == 0.0:  # nothing moves (e.g. LuGre with v_r = 0 and ωR = 0)
         return x
-    h = 0.2 / max(rates)
+    # at denormal speeds the differenced rate is rounding noise: cap the step at 1 s, far beyond any
+    # physical time constant here (the relaxation time σ/|v| is below 1 s above 0.3 m/s)
+    h = min(0.2 / max(rates), 1.0)
     for _ in range(400 if t_end is None else int(t_end / h)):
         x = x + h * tyre.derivative(x, fz, vx, vy, omega, R)
     return x
