@@ -7,7 +7,6 @@ Scenario files are run first (into ``DIR/runs/<name>``).
 from __future__ import annotations
 
 import csv
-import io
 from pathlib import Path
 
 import matplotlib
@@ -16,6 +15,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 from gear_plugin.outputs import load_run, write_atomic  # noqa: E402
+from gear_plugin.plots import save_figure  # noqa: E402
 
 TABLE = (
     ("gear_model", "gear model", ""), ("v1_mps", "V1", "m/s"), ("stop_time_s", "stop time", "s"),
@@ -68,10 +68,7 @@ def _plot(runs, name: str, label: str, pick, out: Path) -> Path:
     ax.set_ylabel(label)
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=8)
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=120)
-    plt.close(fig)
-    write_atomic(out / name, lambda f: f.write(buf.getvalue()), binary=True)
+    save_figure(fig, out / name)
     return out / name
 
 

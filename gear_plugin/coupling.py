@@ -31,7 +31,7 @@ from gear_plugin.components.base import build
 from gear_plugin.components.wheel import WheelBank, WheelStation
 from gear_plugin.errors import SimulationError as DivergenceError
 from gear_plugin.fmi import build_fmu_component, is_fmu_variant
-from gear_plugin.fdm.model import AircraftModel, body_to_ned, slug
+from gear_plugin.fdm.model import AircraftModel, body_arm_ft, body_to_ned, slug
 from gear_plugin.gear_system import GearSystem, UnitSpec, load_gear_system
 from gear_plugin.scenario import Scenario, ScenarioError
 
@@ -181,7 +181,7 @@ class DetailedGear:
         """Step every wheel over dt with the current aircraft state; set its force for the next step."""
         u, v, w, pr, qr, rr = (n.get_double_value() for n in self._body)
         phi, theta, psi = (n.get_double_value() for n in self._euler)
-        cgx, cgy, cgz = (n.get_double_value() for n in self._cg)
+        cg = tuple(n.get_double_value() for n in self._cg)
         dcm = body_to_ned(phi, theta, psi)
         steer_cmd = math.radians(self.sc.controls.nose_steering_deg)
         if self._at_onset is None and max(demand) > 0.0:
@@ -190,9 +190,8 @@ class DetailedGear:
         for k, (wheel, h) in enumerate(zip(self.wheels, self._h)):
             gx, gy, gz = (n.get_double_value() for n in h["pos"])
             zc = gz + 12.0 * h["comp"].get_double_value()
-            contacts[k] = (gx, gy + wheel.offset_in, zc)
-            # contact point relative to the CG, body axes (x fwd, y right, z down), ft
-            rx, ry, rz = -(gx - cgx) / 12.0, (gy + wheel.offset_in - cgy) / 12.0, -(zc - cgz) / 12.0
+            contacts[k] = point = (gx, gy + wheel.offset_in, zc)
+            rx, ry, rz = body_arm_ft(point, cg)
             vcx, vcy, vcz = u + qr * rz - rr * ry, v + rr * rx - pr * rz, w + pr * ry - qr * rx
             v_n = units.ft_to_m(dcm[0][0] * vcx + dcm[0][1] * vcy + dcm[0][2] * vcz)
             v_e = units.ft_to_m(dcm[1][0] * vcx + dcm[1][1] * vcy + dcm[1][2] * vcz)

@@ -30,6 +30,7 @@ from lxml import etree
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from gear_plugin import units
+from gear_plugin.fdm.aircraft_copy import location_m, total_mass_kg
 
 if sys.version_info >= (3, 11):
     import tomllib
@@ -144,19 +145,12 @@ def _max_steer_deg(c: etree._Element) -> float:
     return float(c.findtext("max_steer") or 0.0)
 
 
-def _x_m(elem: etree._Element) -> float:
-    scale = {"IN": units.INCH, "M": 1.0, "FT": units.FT}[elem.get("unit", "IN").upper()]
-    return float(elem.findtext("x")) * scale
-
-
 def _static_loads(root: etree._Element, contacts: list[etree._Element]) -> dict[str, float]:
     """Static normal load per contact, N: weight split between the nose group and the main group by
     the lever rule about the CG x (mains share their part equally). Mass from mass_balance."""
-    from gear_plugin.fdm.aircraft_copy import total_mass_kg
-
     weight = total_mass_kg(root) * units.G0
-    cg_x = _x_m(root.find("mass_balance/location"))
-    xs = {c.get("name"): _x_m(c.find("location")) for c in contacts}
+    cg_x = location_m(root.find("mass_balance/location"))[0]
+    xs = {c.get("name"): location_m(c.find("location"))[0] for c in contacts}
     mains = [n for n, c in zip(xs, contacts) if _brake_group(c) != "NONE"]
     noses = [n for n in xs if n not in mains]
     x_main = sum(xs[n] for n in mains) / len(mains)

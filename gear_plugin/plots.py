@@ -12,7 +12,8 @@ from gear_plugin.outputs import write_atomic  # noqa: E402
 from gear_plugin.simulation import Result  # noqa: E402
 
 
-def _save(fig, path: Path) -> None:
+def save_figure(fig, path: Path) -> None:
+    """Write ``fig`` as PNG atomically and close it."""
     write_atomic(path, lambda f: fig.savefig(f, format="png", dpi=120), binary=True)
     plt.close(fig)
 
@@ -31,7 +32,7 @@ def write_run_plots(result: Result, out: Path) -> None:
     ax2.set_ylabel("CG distance along runway [m]", color="C1")
     ax1.set_title(f"{sc.name}: ground speed and distance")
     ax1.grid(True, alpha=0.3)
-    _save(fig, out / "speed_distance.png")
+    save_figure(fig, out / "speed_distance.png")
 
     fig, ax = plt.subplots(figsize=(8, 4.5))
     ax.plot(t, ts[f"cross_{lm}_m"] - ts[f"cross_{lm}_m"][0])
@@ -39,7 +40,7 @@ def write_run_plots(result: Result, out: Path) -> None:
     ax.set_ylabel("left main gear cross-track deviation [m] (+ right)")
     ax.set_title(f"{sc.name}: left main gear cross-track")
     ax.grid(True, alpha=0.3)
-    _save(fig, out / "cross_track_left_main.png")
+    save_figure(fig, out / "cross_track_left_main.png")
 
     fig, ax = plt.subplots(figsize=(10, 4))
     L, hw = sc.runway.length_m, sc.runway.width_m / 2.0
@@ -53,4 +54,4 @@ def write_run_plots(result: Result, out: Path) -> None:
     ax.set_ylabel("cross-track [m]")
     ax.set_title(f"{sc.name}: ground track")
     ax.legend(loc="best", fontsize=8)
-    _save(fig, out / "ground_track.png")
+    save_figure(fig, out / "ground_track.png")

@@ -23,7 +23,7 @@ from gear_plugin.components.autobrake import RtoAutobrake
 from gear_plugin.errors import SimulationError
 from gear_plugin.fdm.engines import AutomatonEngines
 from gear_plugin.fdm.jsbsim_gear import JsbsimGear
-from gear_plugin.fdm.model import AircraftModel, body_to_ned, slug
+from gear_plugin.fdm.model import AircraftModel, body_arm_ft, body_to_ned, slug
 from gear_plugin.gear_system import braked_weight_share
 from gear_plugin.scenario import Scenario
 
@@ -96,10 +96,8 @@ class Simulation:
         cg = (self._cgx.get_double_value(), self._cgy.get_double_value(), self._cgz.get_double_value())
         for along_key, cross_key, pos, comp in self._gears:
             gx, gy, gz = (q.get_double_value() for q in pos)
-            # contact patch relative to the CG in body axes (x fwd, y right, z down), m
-            r = (-(gx - cg[0]) * units.INCH, (gy - cg[1]) * units.INCH,
-                 -(gz - cg[2]) * units.INCH - units.ft_to_m(comp.get_double_value()))
-            d_n, d_e = (sum(dcm[k][j] * r[j] for j in range(3)) for k in (0, 1))
+            r = body_arm_ft((gx, gy, gz + 12.0 * comp.get_double_value()), cg)  # to the contact patch
+            d_n, d_e = (units.ft_to_m(sum(dcm[k][j] * r[j] for j in range(3))) for k in (0, 1))
             row[along_key], row[cross_key] = rwy.along_cross(n + d_n, e + d_e)
         row["ground_speed_mps"] = units.ft_to_m(self._vg.get_double_value())
         row["heading_deg"] = math.degrees(psi) % 360.0

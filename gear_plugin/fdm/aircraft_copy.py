@@ -24,6 +24,7 @@ from gear_plugin import units
 from gear_plugin.paths import data_dir
 
 _WEIGHT_UNIT_KG = {"LBS": units.LB, "KG": 1.0}
+_LENGTH_UNIT_M = {"IN": units.INCH, "FT": units.FT, "M": 1.0}
 
 
 class AircraftError(ValueError):
@@ -102,6 +103,14 @@ class AircraftCopy:
 
     def cleanup(self) -> None:
         shutil.rmtree(self.root, ignore_errors=True)
+
+
+def location_m(elem: etree._Element) -> tuple[float, float, float]:
+    """(x, y, z) of a JSBSim <location> element in metres (structural frame; default unit IN)."""
+    unit = elem.get("unit", "IN").upper()
+    if unit not in _LENGTH_UNIT_M:
+        raise AircraftError(f"aircraft XML <location unit='{unit}'>: unit not supported; allowed: IN, FT, M")
+    return tuple(float(elem.findtext(a)) * _LENGTH_UNIT_M[unit] for a in "xyz")
 
 
 def total_mass_kg(root: etree._Element) -> float:

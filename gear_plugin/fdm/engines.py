@@ -9,7 +9,7 @@ from __future__ import annotations
 from lxml import etree
 
 from gear_plugin import units
-from gear_plugin.fdm.aircraft_copy import AircraftError
+from gear_plugin.fdm.aircraft_copy import AircraftError, location_m
 from gear_plugin.scenario import EnginesSection
 
 SIDES = ("left", "right")
@@ -57,8 +57,7 @@ def install_automaton(root) -> None:
         loc = engine.find("thruster/location")
         if loc is None:
             loc = engine.find("location")
-        scale = {"IN": units.INCH, "M": 1.0, "FT": units.FT}[loc.get("unit", "IN").upper()]
-        xyz = [float(loc.findtext(a)) * scale for a in "xyz"]
+        xyz = location_m(loc)
         weights = {"left": 1.0} if xyz[1] < 0 else {"right": 1.0} if xyz[1] > 0 else {"left": 0.5, "right": 0.5}
         for side, wgt in weights.items():
             sides[side].append((wgt, xyz))

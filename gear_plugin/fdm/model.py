@@ -75,6 +75,12 @@ def body_to_ned(phi: float, theta: float, psi: float) -> list[list[float]]:
     ]
 
 
+def body_arm_ft(point_in: tuple[float, float, float], cg_in: tuple[float, float, float]) -> tuple[float, float, float]:
+    """Vector CG → point in body axes (x forward, y right, z down), ft, from structural-frame
+    coordinates in inches (x aft, y right, z up)."""
+    return -(point_in[0] - cg_in[0]) / 12.0, (point_in[1] - cg_in[1]) / 12.0, -(point_in[2] - cg_in[2]) / 12.0
+
+
 class RunwayFrame:
     """Runway frame: origin at brake release, ``along`` the runway heading, ``cross`` to its right.
 
