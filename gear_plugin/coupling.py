@@ -31,7 +31,8 @@ from gear_plugin.components.base import build
 from gear_plugin.components.wheel import WheelBank, WheelStation
 from gear_plugin.errors import SimulationError as DivergenceError
 from gear_plugin.fmi import build_fmu_component, is_fmu_variant
-from gear_plugin.fdm.model import AircraftModel, body_arm_ft, body_to_ned, slug
+from gear_plugin.fdm import contact
+from gear_plugin.fdm.model import AircraftModel, slug
 from gear_plugin.gear_system import GearSystem, UnitSpec, load_gear_system
 from gear_plugin.scenario import Scenario, ScenarioError
 
@@ -53,7 +54,6 @@ class Wheel:
     offset_in: float           # lateral offset of the wheel centre from the contact, in
     force: str                 # its <external_reactions> force
     station: WheelStation
-    steering: object | None = None
 
 
 def _variant(sc: Scenario, unit: UnitSpec, kind: str) -> str | None:
@@ -129,105 +129,79 @@ class DetailedGear:
     # -- run time -----------------------------------------------------------------------------------
     def attach(self, aircraft: AircraftModel) -> None:
         self.ac = aircraft
-        p = aircraft.props
         index = {c.name: c.index for c in aircraft.contacts}
         self.weight_n = units.lbf_to_n(aircraft.fdm["inertia/weight-lbs"])
-        self._gr = aircraft.fdm.get_ground_reactions()
         self._at_onset: dict[str, float] | None = None
+        self._steering: list[tuple[object, int, int]] = []   # one steering system per unit: its wheels first:end
         for unit in self.system.units:
+            first = len(self.wheels)
             for k, offset in enumerate(unit.wheel_offsets_m()):
                 name = f"{slug(unit.contact)}_{k}"
                 station = WheelStation(*(self._part(unit, kind, name)
                                          for kind in ("tyre", "wheel", "brake", "actuator", "antiskid")))
-                steering = self._part(unit, "steering", name)
                 self.wheels.append(Wheel(name, unit, index[unit.contact], offset / units.INCH,
-                                         self._force_name(unit, k), station, steering))
-        self._bind(p)
+                                         self._force_name(unit, k), station))
+            steering = self._part(unit, "steering", slug(unit.contact))
+            if steering is not None:
+                self._steering.append((steering, first, len(self.wheels)))
         self.bank = WheelBank([w.station for w in self.wheels])
-        n = len(self.wheels)
-        self._side = [0 if w.unit.brake_command == "left" else 1 for w in self.wheels]
-        self._full_current = [self._current_at_full(w.station) for w in self.wheels]
-        self._radius = np.array([w.station.wheel.radius for w in self.wheels])
-        self._heading, self._contact = np.zeros((n, 2)), np.zeros((n, 3))
-        self._peak = np.array([w.station.temperature for w in self.wheels])  # NaN for unbraked wheels
-        self._channel_keys = [f"{w.name}_{q}" + (f"_{RECORD_UNITS[q]}" if RECORD_UNITS[q] else "")
-                              for q in RECORDED for w in self.wheels]
+        self._record = self.bank.recorder(RECORDED)
+        self._bind(aircraft.props)
 
     def _part(self, unit: UnitSpec, kind: str, name: str):
-        """Build one component of wheel ``name``; remember those with a close() (FMU instances)."""
+        """Build one component of wheel (or unit) ``name``; remember those with a close() (FMU instances)."""
         comp = _component(self.sc, unit, kind, name)
         if hasattr(comp, "close"):
             self._closeable.append(comp)
         return comp
 
     def _bind(self, p) -> None:
-        self._body = [p.node(f"velocities/{n}") for n in ("u-fps", "v-fps", "w-fps", "p-rad_sec", "q-rad_sec", "r-rad_sec")]
-        self._euler = [p.node(f"attitude/{n}-rad") for n in ("phi", "theta", "psi")]
-        self._cg = [p.node(f"inertia/cg-{a}-in") for a in "xyz"]
-        self._h = []
-        for w in self.wheels:
-            i, f = w.index, f"external_reactions/{w.force}"
+        """Node handles and the contact kernels; the constant force locations (x, y) are set here."""
+        gr = self.ac.fdm.get_ground_reactions()
+        units_ = sorted({w.index for w in self.wheels})
+        self._reads = [p.node(path) for path in contact.BODY_PROPERTIES] + [
+            p.node(f"gear/unit[{i}]/compression-ft") for i in units_]
+        self._fz_at = contact.STRUT + len(units_)
+        self._strut_units = [gr.get_gear_unit(i) for i in units_]
+        table = np.zeros((len(self.wheels), 9))
+        self._out_nodes = []
+        for k, w in enumerate(self.wheels):
+            f = f"external_reactions/{w.force}"
             p.set(f"{f}/magnitude", 1.0)
-            self._h.append(dict(
-                pos=[p.node(f"gear/unit[{i}]/{a}-position") for a in "xyz"],
-                comp=p.node(f"gear/unit[{i}]/compression-ft"),
-                force=[p.node(f"{f}/{a}") for a in "xyz"],
-                loc=[p.node(f"{f}/location-{a}-in") for a in "xyz"],
-                unit=self._gr.get_gear_unit(i),
-            ))
+            gx, gy, gz = (p.get(f"gear/unit[{w.index}]/{a}-position") for a in "xyz")
+            table[k] = (gx, gy + w.offset_in, gz, 1.0 / w.unit.wheels, 0.0 if w.unit.brake_command == "left" else 1.0,
+                        self._current_at_full(w.station), units_.index(w.index), w.station.wheel.radius, 0.0)
+            p.set(f"{f}/location-x-in", table[k, contact.GX])
+            p.set(f"{f}/location-y-in", table[k, contact.GY])
+            self._out_nodes += [p.node(f"{f}/x"), p.node(f"{f}/y"), p.node(f"{f}/location-z-in")]
+        self._kin = contact.ContactKernels(table, len(units_))
+        self._steer_cmd = math.radians(self.sc.controls.nose_steering_deg)
         self.ac.fdm["fcs/steer-cmd-norm"] = 0.0
 
     def apply(self, demand: tuple[float, float], dt: float) -> None:
         """Step every wheel over dt with the current aircraft state; set its force for the next step."""
-        u, v, w, pr, qr, rr = (n.get_double_value() for n in self._body)
-        phi, theta, psi = (n.get_double_value() for n in self._euler)
-        cg = tuple(n.get_double_value() for n in self._cg)
-        dcm = body_to_ned(phi, theta, psi)
-        steer_cmd = math.radians(self.sc.controls.nose_steering_deg)
-        if self._at_onset is None and max(demand) > 0.0:
+        kin, bank = self._kin, self.bank
+        s = kin.s
+        s[:self._fz_at] = [n.get_double_value() for n in self._reads]
+        s[self._fz_at:] = [u.get_body_z_force() for u in self._strut_units]
+        for steering, first, end in self._steering:
+            kin.wheels[first:end, contact.DELTA] = steering.step(self._steer_cmd, dt)
+        if self._at_onset is None and (demand[0] > 0.0 or demand[1] > 0.0):
             self._at_onset = self._energies()
-        inp, headings, contacts = self.bank.inputs, self._heading, self._contact
-        for k, (wheel, h) in enumerate(zip(self.wheels, self._h)):
-            gx, gy, gz = (n.get_double_value() for n in h["pos"])
-            zc = gz + 12.0 * h["comp"].get_double_value()
-            contacts[k] = point = (gx, gy + wheel.offset_in, zc)
-            rx, ry, rz = body_arm_ft(point, cg)
-            vcx, vcy, vcz = u + qr * rz - rr * ry, v + rr * rx - pr * rz, w + pr * ry - qr * rx
-            v_n = units.ft_to_m(dcm[0][0] * vcx + dcm[0][1] * vcy + dcm[0][2] * vcz)
-            v_e = units.ft_to_m(dcm[1][0] * vcx + dcm[1][1] * vcy + dcm[1][2] * vcz)
-            delta = wheel.steering.step(steer_cmd, dt) if wheel.steering is not None else 0.0
-            c, s = math.cos(psi + delta), math.sin(psi + delta)
-            headings[k] = (c, s)
-            vx = v_n * c + v_e * s
-            inp[k] = (-units.lbf_to_n(h["unit"].get_body_z_force()) / wheel.unit.wheels, vx,
-                      -v_n * s + v_e * c, demand[self._side[k]] * self._full_current[k], vx)
-        fx, fy, _ = self.bank.step_inputs(dt, self.sc.gear.substeps)
-        self._guard_all(inp, fx, fy)
-        np.maximum(self._peak, self.bank.record("temperature"), out=self._peak)
-        f_n = units.n_to_lbf(1.0) * (fx * headings[:, 0] - fy * headings[:, 1])
-        f_e = units.n_to_lbf(1.0) * (fx * headings[:, 1] + fy * headings[:, 0])
-        for k, h in enumerate(self._h):
-            h["force"][0].set_double_value(f_n[k])
-            h["force"][1].set_double_value(f_e[k])
-            for node, value in zip(h["loc"], contacts[k]):
-                node.set_double_value(value)
+        kin.inputs(s, kin.wheels, demand[0], demand[1], bank.inputs, kin.place)
+        bank.step_inputs(dt, self.sc.gear.substeps)
+        bad = kin.forces(bank.out, bank.inputs, kin.wheels, kin.place, OVERLOAD_FACTOR * self.weight_n,
+                         RUNAWAY_MARGIN_RADPS)
+        if bad >= 0:
+            self._guard(self.wheels[bad], float(bank.inputs[bad, 0]), float(bank.inputs[bad, 1]), self.ac.time_s())
+        for node, value in zip(self._out_nodes, kin.place[:, contact.F_N:].ravel().tolist()):
+            node.set_double_value(value)
 
     def _current_at_full(self, station: WheelStation) -> float:
         if station.actuator is None:
             return 0.0
         i = self.sc.gear.brake_current_a
         return station.actuator.max_current_a if i is None else i
-
-    def _guard_all(self, inp: np.ndarray, fx: np.ndarray, fy: np.ndarray) -> None:
-        """Cheap all-wheel screen; on a suspect wheel the per-wheel guard names it."""
-        omega, fz = self.bank.record("omega"), inp[:, 0]
-        finite = math.isfinite(float(omega.sum() + fx.sum() + fy.sum() + fz.sum()))
-        if finite and fz.max() <= OVERLOAD_FACTOR * self.weight_n and \
-                (np.abs(omega) <= 1.5 * np.abs(inp[:, 1]) / self._radius + RUNAWAY_MARGIN_RADPS).all():
-            return
-        t = self.ac.time_s()
-        for wheel, (fz_k, vx_k) in zip(self.wheels, inp[:, :2].tolist()):
-            self._guard(wheel, fz_k, vx_k, t)
 
     def _guard(self, wheel: Wheel, fz: float, vx: float, t: float) -> None:
         st = wheel.station
@@ -243,11 +217,17 @@ class DetailedGear:
                                   f"weight at t = {t:.3f} s")
 
     # -- records ------------------------------------------------------------------------------------
-    def channels(self) -> dict[str, float]:
-        values = np.concatenate([self.bank.record(q) for q in RECORDED]).tolist()
-        return dict(zip(self._channel_keys, values))
+    def channel_names(self) -> list[str]:
+        """Per-step channels, wheel-minor: ``<wheel>_<quantity>_<unit>`` for RECORDED."""
+        return [f"{w.name}_{q}" + (f"_{RECORD_UNITS[q]}" if RECORD_UNITS[q] else "")
+                for q in RECORDED for w in self.wheels]
 
-    def summary(self) -> dict:
+    def record(self, dst: np.ndarray) -> None:
+        """Write this step's channels (as :meth:`channel_names`) into ``dst``."""
+        self._record(dst)
+
+    def summary(self, series: dict[str, np.ndarray]) -> dict:
+        """Components, brake energies and peak temperatures (from the recorded ``series``), energies."""
         braked = [w for w in self.wheels if w.station.brake is not None]
         return {
             "gear_system": self.sc.gear.system,
@@ -257,8 +237,7 @@ class DetailedGear:
             } for w in self.wheels},
             "brake_energy_j": {w.name: w.station.brake.energy_j for w in braked},
             "brake_rated_energy_j": {w.name: w.station.brake.p["rated_energy"] for w in braked},
-            "peak_brake_temperature_k": {w.name: float(self._peak[k]) for k, w in enumerate(self.wheels)
-                                         if w.station.brake is not None},
+            "peak_brake_temperature_k": {w.name: float(np.max(series[f"{w.name}_temperature_k"])) for w in braked},
             "energy_j": self._energies(),
             "energy_after_onset_j": self._since_onset(),
         }

@@ -1,7 +1,8 @@
 """One scenario run: JSBSim aircraft + engines + autobrake + a gear mode, stepped to full stop.
 
 Per JSBSim step k (dt = 1/rate):
-    1. read the aircraft state (SI) and record it;
+    1. read the aircraft state (raw JSBSim values, stored as they are: fdm/state.py converts the
+       whole run to SI afterwards);
     2. autobrake: brake demand from total thrust and ground speed;
     3. gear mode: apply the demand (``jsbsim``: JSBSim brake commands; ``detailed``: tyre forces);
     4. fdm.run().
@@ -23,7 +24,8 @@ from gear_plugin.components.autobrake import RtoAutobrake
 from gear_plugin.errors import SimulationError
 from gear_plugin.fdm.engines import AutomatonEngines
 from gear_plugin.fdm.jsbsim_gear import JsbsimGear
-from gear_plugin.fdm.model import AircraftModel, body_arm_ft, body_to_ned, slug
+from gear_plugin.fdm.model import AircraftModel, slug
+from gear_plugin.fdm.state import AircraftState
 from gear_plugin.gear_system import braked_weight_share
 from gear_plugin.scenario import Scenario
 
@@ -36,6 +38,34 @@ class Result:
     timeseries: dict[str, np.ndarray]
     summary: dict
     end_reason: str = field(default="")
+
+
+class RowStore:
+    """Rows of floats in blocks of BLOCK rows: no allocation per step, memory grows with the run."""
+
+    BLOCK = 4096
+
+    def __init__(self, width: int):
+        self.width = width
+        self._blocks: list[np.ndarray] = []
+        self._used = self.BLOCK
+
+    def next(self) -> np.ndarray:
+        """The next (uninitialised) row, a view to fill."""
+        if self._used == self.BLOCK:
+            self._blocks.append(np.empty((self.BLOCK, self.width)))
+            self._used = 0
+        self._used += 1
+        return self._blocks[-1][self._used - 1]
+
+    def __len__(self) -> int:
+        return max(len(self._blocks) - 1, 0) * self.BLOCK + (self._used if self._blocks else 0)
+
+    def array(self) -> np.ndarray:
+        """All rows so far, (len × width)."""
+        if not self._blocks:
+            return np.empty((0, self.width))
+        return np.concatenate(self._blocks)[:len(self)]
 
 
 def make_gear(scenario: Scenario):
@@ -59,99 +89,63 @@ class Simulation:
             self.t0 = self.aircraft.time_s()
             self.engines.configure(scenario.engines, self.t0)
             self.aircraft.set_rudder_deg(scenario.controls.rudder_deg)
-            self._bind()
+            self.state = AircraftState(self.aircraft)
+            self.left_main = slug(self.aircraft.left_main().name)
         except BaseException:
             self.close()
             raise
         ab = scenario.autobrake
         self.autobrake = RtoAutobrake(ab.thrust_drop_fraction, ab.arm_speed_mps, ab.demand, ab.mode == "rto")
 
-    def _bind(self) -> None:
-        p = self.aircraft.props
-        self._n = p.node("position/from-start-neu-n-ft")
-        self._e = p.node("position/from-start-neu-e-ft")
-        self._vg = p.node("velocities/vg-fps")
-        self._psi = p.node("attitude/psi-rad")
-        self._ny = p.node("accelerations/Ny")
-        self._cgx, self._cgy = p.node("inertia/cg-x-in"), p.node("inertia/cg-y-in")
-        self._gears = [
-            (f"along_{slug(c.name)}_m", f"cross_{slug(c.name)}_m",
-             [p.node(f"gear/unit[{c.index}]/{a}-position") for a in "xyz"], p.node(f"gear/unit[{c.index}]/compression-ft"))
-            for c in self.aircraft.bogeys()
-        ]
-        self._euler = [p.node(f"attitude/{a}-rad") for a in ("phi", "theta")]
-        self._cgz = p.node("inertia/cg-z-in")
-        self.left_main = slug(self.aircraft.left_main().name)
-        self._uvw = [p.node(f"velocities/{a}-fps") for a in "uvw"]
-        self._f_aero = [p.node(f"forces/fb{a}-aero-lbs") for a in "xyz"]
-
-    def state(self) -> dict[str, float]:
-        """The aircraft state in SI, runway frame."""
-        n, e = units.ft_to_m(self._n.get_double_value()), units.ft_to_m(self._e.get_double_value())
-        psi = self._psi.get_double_value()
-        dcm = body_to_ned(self._euler[0].get_double_value(), self._euler[1].get_double_value(), psi)
-        rwy = self.aircraft.runway
-        along, cross = rwy.along_cross(n, e)
-        row = {"along_cg_m": along, "cross_cg_m": cross}
-        cg = (self._cgx.get_double_value(), self._cgy.get_double_value(), self._cgz.get_double_value())
-        for along_key, cross_key, pos, comp in self._gears:
-            gx, gy, gz = (q.get_double_value() for q in pos)
-            r = body_arm_ft((gx, gy, gz + 12.0 * comp.get_double_value()), cg)  # to the contact patch
-            d_n, d_e = (units.ft_to_m(sum(dcm[k][j] * r[j] for j in range(3))) for k in (0, 1))
-            row[along_key], row[cross_key] = rwy.along_cross(n + d_n, e + d_e)
-        row["ground_speed_mps"] = units.ft_to_m(self._vg.get_double_value())
-        row["heading_deg"] = math.degrees(psi) % 360.0
-        row["lateral_accel_cg_mps2"] = self._ny.get_double_value() * units.G0
-        # power of the aerodynamic forces on the aircraft, F_aero·v (body axes, Earth-relative velocity)
-        row["aero_power_w"] = units.lbf_to_n(units.ft_to_m(
-            sum(f.get_double_value() * v.get_double_value() for f, v in zip(self._f_aero, self._uvw))))
-        row["u_body_mps"] = units.ft_to_m(self._uvw[0].get_double_value())
-        return row
-
     def run(self, progress: bool | None = None) -> Result:
         s = self.scenario.simulation
         dt = 1.0 / s.rate_hz
-        fdm = self.aircraft.fdm
+        fdm, state, gear = self.aircraft.fdm, self.state, self.gear
         if progress is None:
             progress = sys.stderr.isatty()
-        rows: list[dict[str, float]] = []
+        names = gear.channel_names()
+        width = state.width
+        rows = RowStore(width + 1 + len(names))
         first_cut = min(self.scenario.engines.cut_times_s)
         reason, n_stop, t_end = "time_limit", None, s.time_limit_s
         bar = tqdm(total=round(s.time_limit_s), unit="s", desc=self.scenario.name, disable=not progress, leave=False)
         try:
-            t = 0.0
+            t, tick = 0.0, 1.0
             while t <= t_end:
-                row = {"time_s": t, **self.state()}
-                thrust = self.engines.thrust_n()
-                row["thrust_left_n"], row["thrust_right_n"] = thrust
-                demand = self.autobrake.update(t, sum(thrust), row["ground_speed_mps"])
-                row["brake_demand"] = demand
-                self.gear.apply((demand, demand), dt)
-                row.update(self.gear.channels())
-                rows.append(row)
-                if not math.isfinite(row["ground_speed_mps"]):
+                raw = state.read()
+                speed = state.ground_speed_mps(raw)
+                demand = self.autobrake.update(t, sum(state.thrust_n(raw)), speed)
+                gear.apply((demand, demand), dt)
+                row = rows.next()
+                row[:width] = raw
+                row[width] = demand
+                gear.record(row[width + 1:])
+                if not math.isfinite(speed):
                     raise SimulationError(f"aircraft state diverged (ground speed NaN) at t = {t:.3f} s")
                 stopping = self.autobrake.engaged_at_s is not None or t >= first_cut
-                if n_stop is None and stopping and row["ground_speed_mps"] < s.stop_speed_mps:
+                if n_stop is None and stopping and speed < s.stop_speed_mps:
                     reason, n_stop = "stopped", len(rows)
                     t_end = t + s.hold_after_stop_s  # keep the brakes on: is the aircraft held at rest?
                     if s.hold_after_stop_s == 0.0:
                         break
                 fdm.run()
                 t = self.aircraft.time_s() - self.t0
-                bar.update(round(t) - bar.n)
+                if t >= tick:
+                    bar.update(round(t) - bar.n)
+                    tick = bar.n + 1.0
         finally:
             bar.close()
-        series = {k: np.array([r[k] for r in rows]) for k in rows[0]}
+        table = rows.array()
+        series = {**state.derive(table[:, :width], self.t0), "brake_demand": table[:, width],
+                  **dict(zip(names, table[:, width + 1:].T))}
         to_stop = {k: v[:n_stop] for k, v in series.items()} if n_stop else series
         summary = summarise(self.scenario, to_stop, reason, self.autobrake.engaged_at_s, self.left_main)
         if n_stop and s.hold_after_stop_s > 0.0:
-            gear = [k[len("along_"):] for k in series if k.startswith("along_") and k != "along_cg_m"]
             summary["drift_after_stop_m"] = max(  # of the contact patches: the body may still pitch
-                float(np.max(np.hypot(series[f"along_{g}"][n_stop - 1:] - series[f"along_{g}"][n_stop - 1],
-                                      series[f"cross_{g}"][n_stop - 1:] - series[f"cross_{g}"][n_stop - 1])))
-                for g in gear)
-        summary.update(self.gear.summary())
+                float(np.max(np.hypot(series[f"along_{g}_m"][n_stop - 1:] - series[f"along_{g}_m"][n_stop - 1],
+                                      series[f"cross_{g}_m"][n_stop - 1:] - series[f"cross_{g}_m"][n_stop - 1])))
+                for g in state.gears)
+        summary.update(gear.summary(series))
         summary["mass_kg"] = self.aircraft.props.get("inertia/mass-slugs") * units.SLUG
         share = braked_weight_share(self.aircraft.copy.tree.getroot())
         summary["checks"] = evaluate_checks(self.scenario, summary, to_stop, share)

@@ -23,8 +23,8 @@ MAX_HALVINGS = 6         # a sub-step is split into at most 2**6 = 64 pieces
 INERTIA, RADIUS, ROLLING = 0, 1, 2
 OMEGA, X0, X1 = 0, 1, 2
 BRAKE_HEAT, SLIP_WORK, ROLLING_WORK = 0, 1, 2
-FX, FY, MZ, SLIP, SLIP_ANGLE, MU, BRAKE_TORQUE, CLAMP_FORCE, CURRENT, ERR_POWER, ERR_H = range(11)
-N_REC = 11
+FX, FY, MZ, SLIP, SLIP_ANGLE, MU, BRAKE_TORQUE, CLAMP_FORCE, CURRENT, TEMPERATURE, ERR_POWER, ERR_H = range(12)
+N_REC = 12
 # bank row layout: [wp 3 | y 3 | acc 3 | rec N_REC | tyre p | actuator p | actuator s | brake p | brake s | antiskid p | antiskid s]
 ROW_WP, ROW_Y, ROW_ACC, ROW_REC, ROW_FIXED = 0, 3, 6, 9, 9 + N_REC
 # status codes returned by station_step
@@ -56,6 +56,10 @@ def brake_capacity(p, s, clamp_force_n):
 def brake_absorb(p, s, power_w, dt):
     p.absorb(power_w, dt)
     return 0
+
+
+def brake_temperature(p, s):
+    return p.temperature_k
 
 
 def antiskid_current(p, s, demand_current_a, wheel_speed_mps, reference_speed_mps, dt):
@@ -213,6 +217,7 @@ def station_step(tp, ap, as_, bp, bs, kp, ks, wp, y, acc, rec, n_states, has_bra
     rec[FX], rec[FY], rec[MZ], rec[SLIP], rec[SLIP_ANGLE] = fx, fy, mz, slip, alpha
     rec[MU] = fx / fz if fz > 0.0 else 0.0
     rec[BRAKE_TORQUE] = brake_torque
+    rec[TEMPERATURE] = brake_temperature(bp, bs) if has_brake else math.nan
     return imp_x / dt, imp_y / dt, imp_z / dt, status
 
 
@@ -233,13 +238,13 @@ def one_step(W, lay, n_states, has_brake, has_antiskid, fz, vx, vy, demand_a, v_
 
 def bank_step(W, lay, n_states, has_brake, has_antiskid, idx, inp, dt, n_sub, out):
     """Step every row k of W (one wheel each): inputs inp[idx[k]] = (fz, vx, vy, demand current,
-    reference speed), outputs out[idx[k]] = (mean fx, mean fy, mean mz, status). Returns the first
-    k whose status is not OK, or -1 (the rows after it are not stepped)."""
+    reference speed), outputs out[idx[k]] = (mean fx, mean fy, mean mz, status, ω at the end).
+    Returns the first k whose status is not OK, or -1 (the rows after it are not stepped)."""
     for k in range(W.shape[0]):
         j = idx[k]
         fx, fy, mz, status = row_step(W[k], lay, n_states, has_brake, has_antiskid,
                                       inp[j, 0], inp[j, 1], inp[j, 2], inp[j, 3], inp[j, 4], dt, n_sub)
-        out[j, 0], out[j, 1], out[j, 2], out[j, 3] = fx, fy, mz, status
+        out[j, 0], out[j, 1], out[j, 2], out[j, 3], out[j, 4] = fx, fy, mz, status, W[k, ROW_Y + OMEGA]
         if status != OK:
             return k
     return -1

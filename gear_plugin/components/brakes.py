@@ -113,6 +113,12 @@ def _carbon_absorb(p, s, power_w, dt):
     return 0
 
 
+@kernel
+def _carbon_temperature(p, s):
+    """Heat-sink bulk temperature, K."""
+    return s[0]
+
+
 @register("brake", "carbon_disc")
 class CarbonDiscBrake(Component):
     """Multi-disc carbon brake: lumped heat sink (node h) and wheel rim / tyre bead (node r).
@@ -175,7 +181,7 @@ class CarbonDiscBrake(Component):
         self._s = np.zeros(4)
         self.reset()
 
-    KERNELS = {"capacity": _carbon_capacity, "absorb": _carbon_absorb}
+    KERNELS = {"capacity": _carbon_capacity, "absorb": _carbon_absorb, "temperature": _carbon_temperature}
     temperature_k = state_field(0, doc="heat-sink bulk temperature, K")
     rim_temperature_k = state_field(1, doc="wheel rim / tyre bead temperature at the fuse plugs, K")
     energy_j = state_field(2, doc="cumulative absorbed energy, J")

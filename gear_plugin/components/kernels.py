@@ -11,7 +11,8 @@ and numba compiles it only when a compiled caller uses it. A model offers its ke
 
     KERNELS = {"evaluate": f, "rates": g}                      tyre
     KERNELS = {"step": f}                                      actuator     f(p, s, current_a, dt) -> force_n
-    KERNELS = {"capacity": f, "absorb": g}                     brake        f(p, s, clamp_n) -> N·m; g(p, s, power_w, dt) -> status
+    KERNELS = {"capacity": f, "absorb": g, "temperature": h}   brake        f(p, s, clamp_n) -> N·m; g(p, s, power_w, dt) -> status;
+                                                                            h(p, s) -> heat-sink temperature, K
     KERNELS = {"current": f}                                   antiskid     f(p, s, demand_a, wheel_mps, ref_mps, dt) -> A
 
 (tyre: ``evaluate(p, x0, x1, fz, vx, vy, omega, radius) -> (fx, fy, mz, slip, slip_angle)``,
@@ -22,7 +23,7 @@ works: its wheel station runs the same algorithm interpreted.
 
 Compiled station
 ----------------
-The station algorithm is written once, in ``_station.py``, with six *kernel slots* whose default
+The station algorithm is written once, in ``_station.py``, with seven *kernel slots* whose default
 bindings call the component objects' methods (that module, as is, is the interpreted station). For a
 combination of kernel models, :func:`station_module` writes a copy of ``_station.py`` whose slot block
 imports the models' kernels instead, into a cache folder (named by a hash of every source it
@@ -46,7 +47,8 @@ except ImportError:  # pragma: no cover
     _register_jitable = None
 
 HAVE_NUMBA = _register_jitable is not None
-SLOTS = ("tyre_evaluate", "tyre_rates", "actuator_step", "brake_capacity", "brake_absorb", "antiskid_current")
+SLOTS = ("tyre_evaluate", "tyre_rates", "actuator_step", "brake_capacity", "brake_absorb", "brake_temperature",
+         "antiskid_current")
 _SLOT_BEGIN, _SLOT_END = "# <kernel-slots>", "# </kernel-slots>"
 _DISABLE_ENV = "GEAR_PLUGIN_NO_JIT"     # =1: never compile (every station interpreted)
 _CACHE_ENV = "GEAR_PLUGIN_CACHE_DIR"    # folder of the generated station modules (+ numba's cache)
@@ -93,13 +95,19 @@ def no_brake_absorb(p, s, power_w, dt):
 
 
 @kernel
+def no_brake_temperature(p, s):
+    return math.nan
+
+
+@kernel
 def no_antiskid_current(p, s, demand_current_a, wheel_speed_mps, reference_speed_mps, dt):
     return demand_current_a
 
 
 _NONE_KERNELS = {"actuator_step": no_actuator_step, "brake_capacity": no_brake_capacity,
-                 "brake_absorb": no_brake_absorb, "antiskid_current": no_antiskid_current}
-_KIND_SLOTS = {"tyre": ("evaluate", "rates"), "actuator": ("step",), "brake": ("capacity", "absorb"),
+                 "brake_absorb": no_brake_absorb, "brake_temperature": no_brake_temperature,
+                 "antiskid_current": no_antiskid_current}
+_KIND_SLOTS = {"tyre": ("evaluate", "rates"), "actuator": ("step",), "brake": ("capacity", "absorb", "temperature"),
                "antiskid": ("current",)}
 
 
@@ -113,6 +121,21 @@ def has_kernels(component: Any, kind: str) -> bool:
 
 def jit_enabled() -> bool:
     return HAVE_NUMBA and os.environ.get(_DISABLE_ENV, "") not in ("1", "true", "yes")
+
+
+_COMPILED: dict[Callable, Callable] = {}
+
+
+def compiled(fn: Callable) -> Callable:
+    """``fn`` compiled by numba (machine code cached on disk) when compilation is enabled, else ``fn``
+    itself. For the module-level hot-path functions outside the wheel station (the contact kinematics)."""
+    if not jit_enabled():
+        return fn
+    if fn not in _COMPILED:
+        import numba
+
+        _COMPILED[fn] = numba.njit(cache=True, error_model="numpy")(fn)
+    return _COMPILED[fn]
 
 
 def _bindings(tyre: Any, actuator: Any, brake: Any, antiskid: Any) -> dict[str, Callable]:
@@ -182,7 +205,7 @@ def station_module(tyre: Any, actuator: Any, brake: Any, antiskid: Any):
         if getattr(sys.modules[f.__module__], f.__qualname__, None) is not f:
             raise ValueError(f"kernel {f.__qualname__} of slot {slot} is not a module-level name of {f.__module__}")
     body = (src[:begin] + "\n".join(imports) + "\n" + src[end:] + "\n\nfrom numba import njit as _njit\n"
-            + "".join(f"{n} = _njit(cache=True)({n})\n" for n in _station.COMPILED))
+            + "".join(f"{n} = _njit(cache=True, error_model='numpy')({n})\n" for n in _station.COMPILED))
     import numba
 
     digest = hashlib.sha256(body.encode())

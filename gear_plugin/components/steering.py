@@ -93,6 +93,9 @@ class _SteeringBase(Component):
         limit = self.p["max_angle"]
         target = min(max(angle_cmd_rad, -limit), limit)
         error = target - self.angle_rad
+        if error == 0.0:   # at the command: the update below would give move = 0 exactly
+            self.rate_rad_s = 0.0
+            return self.angle_rad
         move = -error * math.expm1(-dt / self.p["time_constant"])
         max_move = self._rate_limit(math.copysign(1.0, error), aligning_moment_nm) * dt
         move = min(max(move, -max_move), max_move)

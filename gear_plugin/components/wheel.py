@@ -169,6 +169,7 @@ class WheelStation:
         for c in (self.brake, self.actuator, self.antiskid):
             if c is not None:
                 c.reset()
+        self._rec[algo.TEMPERATURE] = self.temperature
 
     omega = _field("_y", algo.OMEGA, "wheel spin ω, rad/s")
     brake_heat_j = _field("_acc", algo.BRAKE_HEAT, "∫T_b|ω|dt, J")
@@ -241,13 +242,17 @@ class WheelBank:
     step(fz, vx, vy, current, v_ref, dt, n_sub) -> (fx, fy, mz)
         arrays (or sequences) of length n = len(stations), in station order: normal load N, wheel-axes
         velocity m/s, demanded actuator current A, antiskid reference speed m/s; returns three views
-        of ``out`` (n × 4: mean fx N, mean fy N, mean mz N·m, status), valid until the next step.
+        of ``out`` (n × 5: mean fx N, mean fy N, mean mz N·m, status, ω rad/s at the end of the
+        step), valid until the next step.
     inputs, step_inputs(dt, n_sub)
         the n × 5 input array (fz, vx, vy, current, v_ref) to fill in place, and the step on it.
     record(name) -> ndarray
         a record of every wheel (``omega``, ``fx``, ``fy``, ``mz``, ``slip``, ``slip_angle``, ``mu``,
-        ``brake_torque``, ``clamp_force``, ``current``, ``brake_heat_j``, ``slip_work_j``,
-        ``rolling_work_j``; ``temperature`` through the stations).
+        ``brake_torque``, ``clamp_force``, ``current``, ``temperature`` (K, NaN unbraked),
+        ``brake_heat_j``, ``slip_work_j``, ``rolling_work_j``), as of the last step.
+    recorder(names) -> fill(dst)
+        a function writing those records into ``dst`` (len(names) × n floats, name-major: the n
+        wheels of names[0] first), one gather per model combination: for a per-step time series.
     """
 
     _COLUMNS = {"omega": ("_y", algo.OMEGA), "brake_heat_j": ("_acc", algo.BRAKE_HEAT),
@@ -255,13 +260,14 @@ class WheelBank:
                 **{q: ("_rec", i) for q, i in (("fx", algo.FX), ("fy", algo.FY), ("mz", algo.MZ),
                                                ("slip", algo.SLIP), ("slip_angle", algo.SLIP_ANGLE),
                                                ("mu", algo.MU), ("brake_torque", algo.BRAKE_TORQUE),
-                                               ("clamp_force", algo.CLAMP_FORCE), ("current", algo.CURRENT))}}
+                                               ("clamp_force", algo.CLAMP_FORCE), ("current", algo.CURRENT),
+                                               ("temperature", algo.TEMPERATURE))}}
 
     def __init__(self, stations: Sequence[WheelStation]):
         self.stations = list(stations)
         n = len(self.stations)
         self.inputs = np.zeros((n, 5))
-        self.out = np.zeros((n, 4))
+        self.out = np.zeros((n, 5))
         groups: dict[tuple, list[int]] = {}
         self._interpreted: list[int] = []
         for j, st in enumerate(self.stations):
@@ -284,9 +290,11 @@ class WheelBank:
     def step(self, fz, vx, vy, current, v_ref, dt: float, n_sub: int):
         inp = self.inputs
         inp[:, 0], inp[:, 1], inp[:, 2], inp[:, 3], inp[:, 4] = fz, vx, vy, current, v_ref
-        return self.step_inputs(dt, n_sub)
+        self.step_inputs(dt, n_sub)
+        return self.out[:, 0], self.out[:, 1], self.out[:, 2]
 
-    def step_inputs(self, dt: float, n_sub: int):
+    def step_inputs(self, dt: float, n_sub: int) -> None:
+        """Step on ``inputs`` in place; the results are in ``out``."""
         if not (dt > 0.0 and n_sub >= 1):
             raise ValueError(f"wheel bank: need dt > 0 and n_sub >= 1, got dt={dt!r}, n_sub={n_sub!r}")
         dt, n_sub, inp, out = float(dt), int(n_sub), self.inputs, self.out
@@ -295,19 +303,38 @@ class WheelBank:
             if bad >= 0:
                 self.stations[idx[bad]]._raise(int(out[idx[bad], 3]))
         for j in self._interpreted:
-            out[j, :3] = self.stations[j].step(*inp[j].tolist(), dt, n_sub)
-        return out[:, 0], out[:, 1], out[:, 2]
+            st = self.stations[j]
+            out[j, :3] = st.step(*inp[j].tolist(), dt, n_sub)
+            out[j, 4] = st.omega
 
     _ROW_START = {"_y": algo.ROW_Y, "_acc": algo.ROW_ACC, "_rec": algo.ROW_REC}
 
-    def record(self, name: str) -> np.ndarray:
-        if name == "temperature":
-            return np.array([s.temperature for s in self.stations])
+    def _column(self, name: str) -> tuple[str, int, int]:
+        """(station container, index in it, column in a compiled row) of record ``name``."""
         container, i = self._COLUMNS[name]
-        col = self._ROW_START[container] + i
+        return container, i, self._ROW_START[container] + i
+
+    def record(self, name: str) -> np.ndarray:
         values = np.empty(len(self.stations))
-        for group in self._groups:  # compiled stations: one column of the group's row array
-            values[group[-1]] = group[1][:, col]
-        for j in self._interpreted:
-            values[j] = getattr(self.stations[j], container)[i]
+        self.recorder([name])(values)
         return values
+
+    def recorder(self, names: Sequence[str]):
+        n, cols = len(self.stations), [self._column(q) for q in names]
+        offsets = np.arange(len(names), dtype=np.int64) * n
+        plan = []
+        for group in self._groups:   # compiled: one gather from the group's (flattened) row array
+            w, members = group[1], group[-1]
+            src = (np.arange(len(members))[:, None] * w.shape[1] + np.array([c for _, _, c in cols])).ravel()
+            flat = w.view()
+            flat.shape = (-1,)       # a view of the rows, never a copy (raises if it had to be one)
+            plan.append((flat, src, (members[:, None] + offsets).ravel()))
+        slow = [(self.stations[j], j) for j in self._interpreted]
+
+        def fill(dst: np.ndarray) -> None:
+            for flat, src, at in plan:
+                dst[at] = flat[src]
+            for st, j in slow:
+                for q, (container, i, _) in enumerate(cols):
+                    dst[q * n + j] = getattr(st, container)[i]
+        return fill

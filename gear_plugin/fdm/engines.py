@@ -13,6 +13,7 @@ from gear_plugin.fdm.aircraft_copy import AircraftError, location_m
 from gear_plugin.scenario import EnginesSection
 
 SIDES = ("left", "right")
+THRUST_PROPERTIES = tuple(f"gp/engine-{s}/thrust-lbf" for s in SIDES)   # the automaton's output, lbf
 
 
 class AutomatonEngines:
@@ -25,7 +26,6 @@ class AutomatonEngines:
                 "gp/engine-left/cutoff-time-s)"
             )
         self.props = props
-        self._thrust = [props.node(f"gp/engine-{s}/thrust-lbf") for s in SIDES]
 
     def configure(self, engines: EnginesSection, release_time_s: float) -> None:
         """Write thrust, spool-down, options and the cut-off times (relative to brake release)."""
@@ -36,9 +36,6 @@ class AutomatonEngines:
         for side, cut, tau in zip(SIDES, engines.cut_times_s, engines.spool_down_tau_s):
             p.set(f"gp/engine-{side}/cutoff-time-s", release_time_s + cut)
             p.set(f"gp/engine-{side}/spool-tau-s", tau)
-
-    def thrust_n(self) -> tuple[float, float]:
-        return tuple(units.lbf_to_n(n.get_double_value()) for n in self._thrust)
 
 
 def install_automaton(root) -> None:

@@ -38,10 +38,13 @@ class JsbsimGear:
         for node, value in zip(self._cmd, demand):
             node.set_double_value(value)
 
-    def channels(self) -> dict[str, float]:
-        return {}
+    def channel_names(self) -> list[str]:
+        return []
 
-    def summary(self) -> dict:
+    def record(self, dst) -> None:
+        """No per-step channels of its own."""
+
+    def summary(self, series) -> dict:
         return {}
 
     def close(self) -> None:

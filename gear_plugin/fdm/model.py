@@ -13,9 +13,11 @@ from pathlib import Path
 from typing import Callable
 
 import jsbsim
+import numpy as np
 from lxml import etree
 
 from gear_plugin import units
+from gear_plugin.components.kernels import kernel
 from gear_plugin.fdm.aircraft_copy import AircraftCopy, AircraftError, locate_aircraft
 from gear_plugin.fdm.engines import install_automaton, shut_down_native_engines
 from gear_plugin.paths import data_dir
@@ -64,21 +66,22 @@ class Props:
         self.node(path, create=True).set_double_value(float(value))
 
 
-def body_to_ned(phi: float, theta: float, psi: float) -> list[list[float]]:
-    """Direction cosine matrix body → NED (3-2-1 Euler angles ψ, θ, φ in rad)."""
-    cf, sf, ct, st = math.cos(phi), math.sin(phi), math.cos(theta), math.sin(theta)
-    cp, sp = math.cos(psi), math.sin(psi)
-    return [
-        [ct * cp, sf * st * cp - cf * sp, cf * st * cp + sf * sp],
-        [ct * sp, sf * st * sp + cf * cp, cf * st * sp - sf * cp],
-        [-st, sf * ct, cf * ct],
-    ]
+@kernel
+def body_to_ned(phi, theta, psi):
+    """Direction cosine matrix body → NED (3-2-1 Euler angles ψ, θ, φ in rad), rows N, E, D.
+    Floats or numpy arrays (one matrix per element); compilable (a kernel)."""
+    cf, sf, ct, st = np.cos(phi), np.sin(phi), np.cos(theta), np.sin(theta)
+    cp, sp = np.cos(psi), np.sin(psi)
+    return ((ct * cp, sf * st * cp - cf * sp, cf * st * cp + sf * sp),
+            (ct * sp, sf * st * sp + cf * cp, cf * st * sp - sf * cp),
+            (-st, sf * ct, cf * ct))
 
 
-def body_arm_ft(point_in: tuple[float, float, float], cg_in: tuple[float, float, float]) -> tuple[float, float, float]:
+@kernel
+def body_arm_ft(px_in, py_in, pz_in, cgx_in, cgy_in, cgz_in):
     """Vector CG → point in body axes (x forward, y right, z down), ft, from structural-frame
-    coordinates in inches (x aft, y right, z up)."""
-    return -(point_in[0] - cg_in[0]) / 12.0, (point_in[1] - cg_in[1]) / 12.0, -(point_in[2] - cg_in[2]) / 12.0
+    coordinates in inches (x aft, y right, z up). Floats or numpy arrays; compilable (a kernel)."""
+    return -(px_in - cgx_in) / 12.0, (py_in - cgy_in) / 12.0, -(pz_in - cgz_in) / 12.0
 
 
 class RunwayFrame:
