@@ -5,8 +5,10 @@
 In one process it alternates gear modes ``detailed`` and ``jsbsim`` (same JSBSim rate, each to full
 stop), then prints per mode the median wall time, simulated seconds, real-time factor, µs per JSBSim
 step and the ratio detailed / jsbsim; the one-off start-up cost (model load + initial condition +
-trim); the whole-process time of ``gear-plugin run``; a profile of the detailed step (JSBSim step,
-state read + records, wheel update); and the peak resident memory. Figures go to rto_speed.json.
+trim); the whole-process time of ``gear-plugin run`` and of a start-up-only process; a profile of the
+detailed step (JSBSim step, state read + records, wheel update); the peak resident memory; and the
+accuracy the speed is measured at (stopping distance with the JSBSim step halved and with 2 wheel
+sub-steps). Figures go to rto_speed.json.
 """
 from __future__ import annotations
 
@@ -27,10 +29,10 @@ from gear_plugin.simulation import Simulation
 SCENARIO = data_dir("scenarios") / "paper" / "rto_eha.toml"
 
 
-def timed_run(mode: str, profile: bool = False) -> dict:
+def timed_run(mode: str, profile: bool = False, overrides: tuple[str, ...] = ()) -> dict:
     """Build (timed as start-up) and run one RTO (timed as run); optionally profile the step."""
     t0 = time.perf_counter()
-    sim = Simulation(load_scenario(SCENARIO, [f"gear.model={mode}"]))
+    sim = Simulation(load_scenario(SCENARIO, [f"gear.model={mode}", *overrides]))
     t1 = time.perf_counter()
     parts = {"jsbsim_step": 0.0, "wheel_update": 0.0}
     if profile:
@@ -68,12 +70,24 @@ def _instrument(sim: Simulation, parts: dict) -> None:
     gear.apply = timed_apply
 
 
-def process_time() -> float:
+def process_time(*options: str) -> float:
+    """Wall time of one ``gear-plugin run`` process (imports, load, machine code from the cache, run, outputs)."""
     with tempfile.TemporaryDirectory() as out:
         t = time.perf_counter()
-        subprocess.run([sys.executable, "-m", "gear_plugin.cli", "run", str(SCENARIO), "--out", out],
+        subprocess.run([sys.executable, "-m", "gear_plugin.cli", "run", str(SCENARIO), "--out", out, *options],
                        check=True, capture_output=True)
         return time.perf_counter() - t
+
+
+def accuracy() -> dict:
+    """Stopping distance of the detailed mode with the JSBSim step halved and with 2 wheel sub-steps,
+    relative to the nominal run (the accuracy the speed is measured at)."""
+    nominal = timed_run("detailed")["asd_m"]
+    out = {"asd_nominal_m": nominal}
+    for name, over in (("rate_400_hz", "simulation.rate_hz=400"), ("substeps_2", "gear.substeps=2")):
+        asd = timed_run("detailed", overrides=(over,))["asd_m"]
+        out[f"asd_{name}_m"], out[f"asd_change_{name}_pct"] = asd, 100.0 * (asd - nominal) / nominal
+    return out
 
 
 def main() -> None:
@@ -101,6 +115,8 @@ def main() -> None:
     figures["detailed_profile_us_per_step"] = {k: 1e6 * v / prof["steps"] for k, v in
                                                {**prof["parts_s"], "state_io_and_records": rest}.items()}
     figures["gear_plugin_run_process_s"] = process_time()
+    figures["startup_process_s"] = process_time("--set", "simulation.time_limit_s=0.01", "--no-plots")
+    figures["accuracy"] = accuracy()
     figures["peak_rss_mb"] = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
     for mode in ("detailed", "jsbsim"):
         f = figures[mode]
@@ -109,8 +125,12 @@ def main() -> None:
     print(f"ratio detailed / jsbsim per simulated second: {figures['ratio_detailed_over_jsbsim_per_sim_s']:.2f}")
     print("detailed step profile (µs/step): " + ", ".join(
         f"{k} {v:.1f}" for k, v in figures["detailed_profile_us_per_step"].items()))
-    print(f"gear-plugin run, whole process: {figures['gear_plugin_run_process_s']:.2f} s; "
+    print(f"gear-plugin run, whole process: {figures['gear_plugin_run_process_s']:.2f} s; start-up process "
+          f"(imports, load, machine code, 2 steps, no plots): {figures['startup_process_s']:.2f} s; "
           f"peak RSS {figures['peak_rss_mb']:.0f} MB")
+    acc = figures["accuracy"]
+    print(f"accuracy: ASD {acc['asd_nominal_m']:.2f} m; JSBSim step halved {acc['asd_change_rate_400_hz_pct']:+.3f} %, "
+          f"2 wheel sub-steps {acc['asd_change_substeps_2_pct']:+.3f} %")
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     (out / "rto_speed.json").write_text(json.dumps(figures, indent=2))

@@ -145,7 +145,6 @@ class DetailedGear:
             if steering is not None:
                 self._steering.append((steering, first, len(self.wheels)))
         self.bank = WheelBank([w.station for w in self.wheels])
-        self._record = self.bank.recorder(RECORDED)
         self._bind(aircraft.props)
 
     def _part(self, unit: UnitSpec, kind: str, name: str):
@@ -156,45 +155,49 @@ class DetailedGear:
         return comp
 
     def _bind(self, p) -> None:
-        """Node handles and the contact kernels; the constant force locations (x, y) are set here."""
+        """Node handles, the contact arrays (fdm/contact.py layout) and the bank program; the constant
+        force locations (x, y) are set here."""
         gr = self.ac.fdm.get_ground_reactions()
         units_ = sorted({w.index for w in self.wheels})
         self._reads = [p.node(path) for path in contact.BODY_PROPERTIES] + [
             p.node(f"gear/unit[{i}]/compression-ft") for i in units_]
-        self._fz_at = contact.STRUT + len(units_)
         self._strut_units = [gr.get_gear_unit(i) for i in units_]
-        table = np.zeros((len(self.wheels), 9))
+        self._ctx = np.zeros(contact.STRUT + 2 * len(units_))
+        self._ctx[contact.MAX_FZ], self._ctx[contact.MARGIN] = OVERLOAD_FACTOR * self.weight_n, RUNAWAY_MARGIN_RADPS
+        self._fz_at = contact.STRUT + len(units_)
+        self._tab = tab = np.zeros((len(self.wheels), contact.COLUMNS))
         self._out_nodes = []
         for k, w in enumerate(self.wheels):
             f = f"external_reactions/{w.force}"
             p.set(f"{f}/magnitude", 1.0)
             gx, gy, gz = (p.get(f"gear/unit[{w.index}]/{a}-position") for a in "xyz")
-            table[k] = (gx, gy + w.offset_in, gz, 1.0 / w.unit.wheels, 0.0 if w.unit.brake_command == "left" else 1.0,
-                        self._current_at_full(w.station), units_.index(w.index), w.station.wheel.radius, 0.0)
-            p.set(f"{f}/location-x-in", table[k, contact.GX])
-            p.set(f"{f}/location-y-in", table[k, contact.GY])
+            tab[k, :contact.DELTA] = (gx, gy + w.offset_in, gz, 1.0 / w.unit.wheels,
+                                      0.0 if w.unit.brake_command == "left" else 1.0, self._current_at_full(w.station),
+                                      units_.index(w.index), w.station.wheel.radius)
+            p.set(f"{f}/location-x-in", tab[k, contact.GX])
+            p.set(f"{f}/location-y-in", tab[k, contact.GY])
             self._out_nodes += [p.node(f"{f}/x"), p.node(f"{f}/y"), p.node(f"{f}/location-z-in")]
-        self._kin = contact.ContactKernels(table, len(units_))
+        self._step = self.bank.program(contact.wheel_inputs, contact.wheel_forces, RECORDED)
         self._steer_cmd = math.radians(self.sc.controls.nose_steering_deg)
         self.ac.fdm["fcs/steer-cmd-norm"] = 0.0
 
-    def apply(self, demand: tuple[float, float], dt: float) -> None:
-        """Step every wheel over dt with the current aircraft state; set its force for the next step."""
-        kin, bank = self._kin, self.bank
-        s = kin.s
-        s[:self._fz_at] = [n.get_double_value() for n in self._reads]
-        s[self._fz_at:] = [u.get_body_z_force() for u in self._strut_units]
+    def apply(self, demand: tuple[float, float], dt: float, record: np.ndarray) -> None:
+        """Step every wheel over dt with the current aircraft state, write this step's channels (as
+        :meth:`channel_names`) into ``record``, set the forces for the next JSBSim step."""
+        ctx, tab = self._ctx, self._tab
+        ctx[contact.DEMAND_L], ctx[contact.DEMAND_R] = demand
+        ctx[contact.BODY:self._fz_at] = [n.get_double_value() for n in self._reads]
+        ctx[self._fz_at:] = [u.get_body_z_force() for u in self._strut_units]
         for steering, first, end in self._steering:
-            kin.wheels[first:end, contact.DELTA] = steering.step(self._steer_cmd, dt)
+            if steering.angle_rad != self._steer_cmd:   # (a steering at its command stays there)
+                tab[first:end, contact.DELTA] = steering.step(self._steer_cmd, dt)
         if self._at_onset is None and (demand[0] > 0.0 or demand[1] > 0.0):
             self._at_onset = self._energies()
-        kin.inputs(s, kin.wheels, demand[0], demand[1], bank.inputs, kin.place)
-        bank.step_inputs(dt, self.sc.gear.substeps)
-        bad = kin.forces(bank.out, bank.inputs, kin.wheels, kin.place, OVERLOAD_FACTOR * self.weight_n,
-                         RUNAWAY_MARGIN_RADPS)
+        bad = self._step(ctx, tab, dt, self.sc.gear.substeps, record)
         if bad >= 0:
-            self._guard(self.wheels[bad], float(bank.inputs[bad, 0]), float(bank.inputs[bad, 1]), self.ac.time_s())
-        for node, value in zip(self._out_nodes, kin.place[:, contact.F_N:].ravel().tolist()):
+            inp = self.bank.inputs
+            self._guard(self.wheels[bad], float(inp[bad, 0]), float(inp[bad, 1]), self.ac.time_s())
+        for node, value in zip(self._out_nodes, tab[:, contact.F_N:].ravel().tolist()):
             node.set_double_value(value)
 
     def _current_at_full(self, station: WheelStation) -> float:
@@ -221,10 +224,6 @@ class DetailedGear:
         """Per-step channels, wheel-minor: ``<wheel>_<quantity>_<unit>`` for RECORDED."""
         return [f"{w.name}_{q}" + (f"_{RECORD_UNITS[q]}" if RECORD_UNITS[q] else "")
                 for q in RECORDED for w in self.wheels]
-
-    def record(self, dst: np.ndarray) -> None:
-        """Write this step's channels (as :meth:`channel_names`) into ``dst``."""
-        self._record(dst)
 
     def summary(self, series: dict[str, np.ndarray]) -> dict:
         """Components, brake energies and peak temperatures (from the recorded ``series``), energies."""

@@ -4,7 +4,8 @@ Per JSBSim step k (dt = 1/rate):
     1. read the aircraft state (raw JSBSim values, stored as they are: fdm/state.py converts the
        whole run to SI afterwards);
     2. autobrake: brake demand from total thrust and ground speed;
-    3. gear mode: apply the demand (``jsbsim``: JSBSim brake commands; ``detailed``: tyre forces);
+    3. gear mode: apply the demand (``jsbsim``: JSBSim brake commands; ``detailed``: tyre forces) and
+       record its channels;
     4. fdm.run().
 The run ends at full stop (ground speed < stop speed once braking or cut-off has begun) or at the
 time limit, and says which.
@@ -115,11 +116,10 @@ class Simulation:
                 raw = state.read()
                 speed = state.ground_speed_mps(raw)
                 demand = self.autobrake.update(t, sum(state.thrust_n(raw)), speed)
-                gear.apply((demand, demand), dt)
                 row = rows.next()
+                gear.apply((demand, demand), dt, row[width + 1:])
                 row[:width] = raw
                 row[width] = demand
-                gear.record(row[width + 1:])
                 if not math.isfinite(speed):
                     raise SimulationError(f"aircraft state diverged (ground speed NaN) at t = {t:.3f} s")
                 stopping = self.autobrake.engaged_at_s is not None or t >= first_cut

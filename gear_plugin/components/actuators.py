@@ -88,9 +88,22 @@ def _require_nonnegative(comp: Component, names: tuple[str, ...]) -> None:
 
 
 @kernel
-def _rk4_combine(y0, y1, h, a0, a1, b0, b1, c0, c1, d0, d1):
-    """Classical Runge-Kutta update of (y0, y1) from the four stage slopes a, b, c, d."""
-    return (y0 + h / 6.0 * (a0 + 2.0 * b0 + 2.0 * c0 + d0), y1 + h / 6.0 * (a1 + 2.0 * b1 + 2.0 * c1 + d1))
+def _rk4(rhs, limit, p, current_a, y0, y1, dt, h_max):
+    """(y0, y1) after dt: n = ⌈dt/h_max⌉ classical Runge-Kutta steps of y' = rhs(p, i, y0, y1) with the
+    current i held, each followed by the (idempotent) end stops ``limit(p, y0, y1)``.
+    At an equilibrium (both slopes exactly 0 at the start of a step) every later stage and step
+    returns the same state, so the loop ends there with the identical result."""
+    n = _n_substeps(dt, h_max)
+    h = dt / n
+    for _ in range(n):
+        a0, a1 = rhs(p, current_a, y0, y1)
+        if a0 == 0.0 and a1 == 0.0:
+            break
+        b0, b1 = rhs(p, current_a, y0 + 0.5 * h * a0, y1 + 0.5 * h * a1)
+        c0, c1 = rhs(p, current_a, y0 + 0.5 * h * b0, y1 + 0.5 * h * b1)
+        d0, d1 = rhs(p, current_a, y0 + h * c0, y1 + h * c1)
+        y0, y1 = limit(p, y0 + h / 6.0 * (a0 + 2.0 * b0 + 2.0 * c0 + d0), y1 + h / 6.0 * (a1 + 2.0 * b1 + 2.0 * c1 + d1))
+    return y0, y1
 
 
 @kernel
@@ -145,21 +158,18 @@ def _ema_rhs(p, current_a, theta, omega):
 
 
 @kernel
+def _ema_stops(p, theta, omega):
+    """Ram end stops: fully retracted (θ = 0) and θ_stop, where the motor stops."""
+    if theta <= 0.0 and omega <= 0.0:
+        return 0.0, 0.0
+    if theta >= p[15] and omega >= 0.0:
+        return p[15], 0.0
+    return theta, omega
+
+
+@kernel
 def _ema_step(p, s, current_a, dt):
-    theta_stop, h_max = p[15], p[16]
-    n = _n_substeps(dt, h_max)
-    h = dt / n
-    theta, omega = float(s[0]), float(s[1])
-    for _ in range(n):
-        a0, a1 = _ema_rhs(p, current_a, theta, omega)
-        b0, b1 = _ema_rhs(p, current_a, theta + 0.5 * h * a0, omega + 0.5 * h * a1)
-        c0, c1 = _ema_rhs(p, current_a, theta + 0.5 * h * b0, omega + 0.5 * h * b1)
-        d0, d1 = _ema_rhs(p, current_a, theta + h * c0, omega + h * c1)
-        theta, omega = _rk4_combine(theta, omega, h, a0, a1, b0, b1, c0, c1, d0, d1)
-        if theta <= 0.0 and omega <= 0.0:
-            theta, omega = 0.0, 0.0
-        elif theta >= theta_stop and omega >= 0.0:
-            theta, omega = theta_stop, 0.0
+    theta, omega = _rk4(_ema_rhs, _ema_stops, p, current_a, float(s[0]), float(s[1]), dt, p[16])
     force = p[8] * (p[13] * p[12] * max(theta - p[14], 0.0))
     s[0], s[1], s[2] = theta, omega, force
     return force
@@ -362,18 +372,14 @@ def _eha_rhs(p, current_a, omega, pres):
 
 
 @kernel
+def _eha_relief(p, omega, pres):
+    """0 ≤ p ≤ p_relief (replenishing check valve, relief valve)."""
+    return omega, min(max(pres, 0.0), p[8])
+
+
+@kernel
 def _eha_step(p, s, current_a, dt):
-    p_max, h_max = p[8], p[17]
-    n = _n_substeps(dt, h_max)
-    h = dt / n
-    omega, pres = float(s[0]), float(s[1])
-    for _ in range(n):
-        a0, a1 = _eha_rhs(p, current_a, omega, pres)
-        b0, b1 = _eha_rhs(p, current_a, omega + 0.5 * h * a0, pres + 0.5 * h * a1)
-        c0, c1 = _eha_rhs(p, current_a, omega + 0.5 * h * b0, pres + 0.5 * h * b1)
-        d0, d1 = _eha_rhs(p, current_a, omega + h * c0, pres + h * c1)
-        omega, pres = _rk4_combine(omega, pres, h, a0, a1, b0, b1, c0, c1, d0, d1)
-        pres = min(max(pres, 0.0), p_max)
+    omega, pres = _rk4(_eha_rhs, _eha_relief, p, current_a, float(s[0]), float(s[1]), dt, p[17])
     force = _piston_clamp_force(p, _EHA_PISTON, pres)
     s[0], s[1], s[2] = omega, pres, force
     return force

@@ -19,7 +19,7 @@ elastic energy stored in the tread, which is zero between undeflected states).
 from __future__ import annotations
 
 import math
-from typing import Any, Sequence
+from typing import Any, Callable, Sequence
 
 import numpy as np
 
@@ -308,6 +308,43 @@ class WheelBank:
             out[j, 4] = st.omega
 
     _ROW_START = {"_y": algo.ROW_Y, "_acc": algo.ROW_ACC, "_rec": algo.ROW_REC}
+
+    def program(self, before: Callable, after: Callable, names: Sequence[str]) -> Callable:
+        """One step of the bank between two caller kernels, as one compiled call when it can be.
+
+        Returns ``run(ctx, tab, dt, n_sub, dst) -> int``: ``before(ctx, tab, inputs)`` (fills the
+        inputs), the step, the records ``names`` into ``dst`` (as :meth:`recorder`), then
+        ``after(ctx, tab, inputs, out)``, whose result it returns (the caller's convention; a failed
+        station raises as in :meth:`step_inputs`). ``before`` and ``after`` are module-level kernels
+        (:func:`kernels.kernel`) over float arrays ``ctx``, ``tab`` of the caller's layout. With every
+        station compiled it is one generated numba function (kernels.program_module); otherwise the
+        same sequence in Python.
+        """
+        inp, out = self.inputs, self.out
+        if self._interpreted or not self._groups:
+            fill = self.recorder(names)
+
+            def run(ctx, tab, dt, n_sub, dst):
+                before(ctx, tab, inp)
+                self.step_inputs(dt, n_sub)
+                fill(dst)
+                return after(ctx, tab, inp, out)
+            return run
+        mod = kernels.program_module(
+            [(self.stations[idx[0]]._mod, ns, hb, ha, tuple(lay.tolist()), tuple(idx.tolist()))
+             for _, _, lay, ns, hb, ha, idx in self._groups],
+            tuple(self._column(q)[2] for q in names), before, after)
+        arrays = [w for _, w, *_ in self._groups]
+        prog = mod.program
+
+        def run(ctx, tab, dt, n_sub, dst):
+            if not (dt > 0.0 and n_sub >= 1):
+                raise ValueError(f"wheel bank: need dt > 0 and n_sub >= 1, got dt={dt!r}, n_sub={n_sub!r}")
+            kind, j = prog(ctx, tab, inp, out, *arrays, dt, n_sub, dst)
+            if kind == 1:
+                self.stations[j]._raise(int(out[j, 3]))
+            return j
+        return run
 
     def _column(self, name: str) -> tuple[str, int, int]:
         """(station container, index in it, column in a compiled row) of record ``name``."""

@@ -33,16 +33,13 @@ class JsbsimGear:
                     p.set(path, p.get(path) * WET_FRICTION_FACTOR)
         self._cmd = [p.node(f"fcs/{side}-brake-cmd-norm", create=True) for side in ("left", "right")]
 
-    def apply(self, demand: tuple[float, float], dt: float) -> None:
-        """Set the left / right brake demand (0..1) for the next JSBSim step."""
+    def apply(self, demand: tuple[float, float], dt: float, record) -> None:
+        """Set the left / right brake demand (0..1) for the next JSBSim step (no channels to record)."""
         for node, value in zip(self._cmd, demand):
             node.set_double_value(value)
 
     def channel_names(self) -> list[str]:
         return []
-
-    def record(self, dst) -> None:
-        """No per-step channels of its own."""
 
     def summary(self, series) -> dict:
         return {}

@@ -171,3 +171,53 @@ def test_generated_module_is_cached_per_combination():
     c = _station("lugre_wet")                              # same models, other parameters: same module
     assert a._mod is c._mod and a._mod is not b._mod
     assert a._mod.__file__.endswith(".py") and "gp_station_" in a._mod.__name__
+
+
+def _contact_arrays(n_units: int = 2):
+    """ctx / tab of fdm/contact.py for 2 nose wheels (unit 0) and 4 mains (unit 1), level at 70 kt."""
+    from gear_plugin.fdm import contact as c
+
+    ctx = np.zeros(c.STRUT + 2 * n_units)
+    ctx[[c.DEMAND_L, c.DEMAND_R, c.MAX_FZ, c.MARGIN]] = 1.0, 0.8, 5 * 73_500 * 9.81, 20.0
+    ctx[c.U], ctx[c.CGX] = 118.0, 650.0
+    ctx[c.STRUT:c.STRUT + 2] = 0.8, 1.0                # compression, ft
+    ctx[c.STRUT + 2:] = -9_000.0, -33_000.0            # strut z force, lbf
+    tab = np.zeros((6, c.COLUMNS))
+    for k in range(6):
+        nose = k < 2
+        tab[k, :c.DELTA] = (200.0 if nose else 700.0, (-1) ** k * 18.0 + (0 if nose else (-150 if k < 4 else 150)),
+                            -120.0, 0.5, 0.0 if k < 4 else 1.0, 0.0 if nose else 12.0, 0 if nose else 1,
+                            0.36 if nose else 0.58)
+    return ctx, tab
+
+
+def test_bank_program_compiled_equals_the_sequence_in_python():
+    """WheelBank.program: the generated single call (contact kernels + groups + records) against the
+    same steps run one by one in Python on interpreted stations."""
+    from gear_plugin.fdm import contact as c
+    from gear_plugin.coupling import RECORDED
+
+    def six(compiled):
+        return ([_station("brush_dry", brake=None, antiskid=None, wheel="a320_nose", compiled=compiled) for _ in range(2)]
+                + [_station("lugre_dry", compiled=compiled) for _ in range(4)])
+
+    runs = []
+    for compiled in (True, False):
+        stations = six(compiled)
+        for s in stations:
+            s.reset(36.0 / s.wheel.radius)
+        bank = WheelBank(stations)
+        step = bank.program(c.wheel_inputs, c.wheel_forces, RECORDED)
+        ctx, tab = _contact_arrays()
+        rows = []
+        for k in range(200):
+            ctx[c.U] = 118.0 - 0.3 * k
+            dst = np.empty(len(RECORDED) * 6)
+            assert step(ctx, tab, 1 / 200, 1, dst) == -1
+            rows.append(np.concatenate([dst, tab.ravel(), bank.inputs.ravel(), bank.out.ravel()]))
+        _close(dst, np.concatenate([bank.record(q) for q in RECORDED]), rel=0.0, abs_=0.0)
+        ctx[c.STRUT + 2] = math.nan                     # the nose strut's load diverges
+        rows.append([step(ctx, tab, 1 / 200, 1, np.empty(len(RECORDED) * 6))])
+        runs.append(np.concatenate(rows))
+    _close(runs[0], runs[1])
+    assert runs[0][-1] == 0                             # the screen names the first nose wheel

@@ -1,0 +1,86 @@
+"""Contact kinematics at the JSBSim boundary (gear_plugin/fdm/contact.py) against closed forms:
+rigid-body velocity of a contact point, wheel-axes rotation, force placement, load share, screen."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from gear_plugin.fdm import contact as c
+
+FT, LBF = 0.3048, 4.4482216152605
+
+
+def _arrays(x_in=700.0, y_in=-150.0, z_in=-120.0, share=0.5, side=0.0, full_a=12.0, radius=0.58):
+    ctx = np.zeros(c.STRUT + 2)
+    ctx[c.DEMAND_L], ctx[c.DEMAND_R], ctx[c.MAX_FZ], ctx[c.MARGIN] = 0.6, 0.9, 1e7, 20.0
+    ctx[c.CGX], ctx[c.CGY], ctx[c.CGZ] = 650.0, 0.0, -10.0
+    ctx[c.STRUT], ctx[c.STRUT + 1] = 0.5, -30_000.0     # compression ft, strut z force lbf
+    tab = np.zeros((1, c.COLUMNS))
+    tab[0, :c.DELTA] = x_in, y_in, z_in, share, side, full_a, 0, radius
+    return ctx, tab
+
+
+@pytest.mark.parametrize("psi_deg", [0.0, 37.0, 90.0, 211.0])
+def test_yaw_rate_at_rest_gives_omega_cross_arm(psi_deg):
+    """v = r × arm in body axes, whatever the heading: vx = −r·arm_y, vy = r·arm_x (level)."""
+    ctx, tab = _arrays()
+    ctx[c.R], ctx[c.PSI] = 0.2, math.radians(psi_deg)
+    inp = np.zeros((1, 5))
+    c.wheel_inputs(ctx, tab, inp)
+    arm_x, arm_y = -(700.0 - 650.0) / 12.0 * FT, -150.0 / 12.0 * FT     # m, body axes (x forward, y right)
+    assert inp[0, 1] == pytest.approx(-0.2 * arm_y, abs=1e-12)
+    assert inp[0, 2] == pytest.approx(0.2 * arm_x, abs=1e-12)
+    assert inp[0, 4] == inp[0, 1]
+
+
+@pytest.mark.parametrize("delta_deg", [-20.0, 0.0, 7.5])
+def test_steered_wheel_sees_the_ground_velocity_rotated(delta_deg):
+    """Forward speed u, wheel steered by δ: vx = u cos δ, vy = −u sin δ; contact z = gear z + 12·compression."""
+    ctx, tab = _arrays()
+    ctx[c.U], ctx[c.PSI] = 100.0, math.radians(123.0)
+    tab[0, c.DELTA] = math.radians(delta_deg)
+    inp = np.zeros((1, 5))
+    c.wheel_inputs(ctx, tab, inp)
+    d = math.radians(delta_deg)
+    assert inp[0, 1] == pytest.approx(100.0 * FT * math.cos(d), rel=1e-12)
+    assert inp[0, 2] == pytest.approx(-100.0 * FT * math.sin(d), abs=1e-12)
+    assert tab[0, c.ZC] == pytest.approx(-120.0 + 12.0 * 0.5)
+    assert tab[0, c.COS] == pytest.approx(math.cos(math.radians(123.0) + d))
+
+
+def test_load_share_and_brake_current_by_side():
+    ctx, tab = _arrays(side=1.0)
+    inp = np.zeros((1, 5))
+    c.wheel_inputs(ctx, tab, inp)
+    assert inp[0, 0] == pytest.approx(30_000.0 * LBF * 0.5, rel=1e-12)
+    assert inp[0, 3] == pytest.approx(0.9 * 12.0)          # right-side demand × current at full demand
+
+
+def test_force_back_in_ned_keeps_magnitude_and_heading():
+    """(F_N, F_E) = R(ψ_w)·(fx, fy) / LBF: |F| preserved, fx alone points along the wheel heading."""
+    ctx, tab = _arrays()
+    ctx[c.PSI] = math.radians(250.0)
+    inp = np.zeros((1, 5))
+    c.wheel_inputs(ctx, tab, inp)
+    out = np.array([[-80_000.0, 5_000.0, 0.0, 0.0, 0.0]])
+    assert c.wheel_forces(ctx, tab, inp, out) == -1
+    f_n, f_e = tab[0, c.F_N], tab[0, c.F_E]
+    assert math.hypot(f_n, f_e) == pytest.approx(math.hypot(-80_000.0, 5_000.0) / LBF, rel=1e-12)
+    out[0, 1] = 0.0
+    c.wheel_forces(ctx, tab, inp, out)
+    assert math.degrees(math.atan2(-tab[0, c.F_E], -tab[0, c.F_N])) % 360.0 == pytest.approx(250.0)
+
+
+@pytest.mark.parametrize("column, value", [(0, math.nan), (4, 500.0), (1, -math.inf)])
+def test_screen_flags_nan_and_runaway(column, value):
+    ctx, tab = _arrays()
+    ctx[c.U], ctx[c.PSI] = 30.0, 0.3
+    inp = np.zeros((2, 5))
+    tab = np.vstack([tab, tab])
+    c.wheel_inputs(ctx, tab, inp)
+    out = np.array([[0.0, 0.0, 0.0, 0.0, 30.0 * FT / 0.58]] * 2)
+    assert c.wheel_forces(ctx, tab, inp, out) == -1
+    out[1, column] = value
+    assert c.wheel_forces(ctx, tab, inp, out) == 1
