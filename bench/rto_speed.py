@@ -6,7 +6,8 @@ In one process it alternates gear modes ``detailed`` and ``jsbsim`` (same JSBSim
 stop), then prints per mode the median wall time, simulated seconds, real-time factor, µs per JSBSim
 step and the ratio detailed / jsbsim; the one-off start-up cost (model load + initial condition +
 trim); the whole-process time of ``gear-plugin run`` and of a start-up-only process; a profile of the
-detailed step (JSBSim step, state read + records, wheel update); the peak resident memory; and the
+detailed step (JSBSim step; the gear's property I/O and Python; the compiled wheel program:
+kinematics, tyre, wheel, brake, actuator, antiskid, records; the run loop); the peak resident memory; and the
 accuracy the speed is measured at (stopping distance with the JSBSim step halved and with 2 wheel
 sub-steps). Figures go to rto_speed.json.
 """
@@ -34,7 +35,7 @@ def timed_run(mode: str, profile: bool = False, overrides: tuple[str, ...] = ())
     t0 = time.perf_counter()
     sim = Simulation(load_scenario(SCENARIO, [f"gear.model={mode}", *overrides]))
     t1 = time.perf_counter()
-    parts = {"jsbsim_step": 0.0, "wheel_update": 0.0}
+    parts = {"jsbsim_step": 0.0, "gear_update": 0.0, "wheel_program": 0.0}
     if profile:
         _instrument(sim, parts)
     try:
@@ -48,9 +49,11 @@ def timed_run(mode: str, profile: bool = False, overrides: tuple[str, ...] = ())
 
 
 def _instrument(sim: Simulation, parts: dict) -> None:
-    """Wrap fdm.run and the gear update with timers (the rest of the step is state I/O and records)."""
+    """Timers around fdm.run, the gear update and (detailed) its compiled wheel program; the rest of
+    the step is the run loop (raw state read, autobrake, row store); the gear update minus the
+    program is the gear's property I/O and Python around it."""
     fdm, gear = sim.aircraft.fdm, sim.gear
-    run, apply = fdm.run, gear.apply
+    run, apply, program = fdm.run, gear.apply, gear.wheel_program
 
     class TimedFdm:
         def __getattr__(self, name):
@@ -64,10 +67,16 @@ def _instrument(sim: Simulation, parts: dict) -> None:
     def timed_apply(*args):
         t = time.perf_counter()
         apply(*args)
-        parts["wheel_update"] += time.perf_counter() - t
+        parts["gear_update"] += time.perf_counter() - t
+
+    def timed_program(*args):
+        t = time.perf_counter()
+        bad = program(*args)
+        parts["wheel_program"] += time.perf_counter() - t
+        return bad
 
     sim.aircraft.fdm = TimedFdm()
-    gear.apply = timed_apply
+    gear.apply, gear.wheel_program = timed_apply, timed_program
 
 
 def process_time(*options: str) -> float:
@@ -111,9 +120,11 @@ def main() -> None:
         figures["detailed"]["median_wall_s"] / figures["detailed"]["simulated_s"]
     ) / (figures["jsbsim"]["median_wall_s"] / figures["jsbsim"]["simulated_s"])
     prof = timed_run("detailed", profile=True)
-    rest = prof["wall_s"] - sum(prof["parts_s"].values())
-    figures["detailed_profile_us_per_step"] = {k: 1e6 * v / prof["steps"] for k, v in
-                                               {**prof["parts_s"], "state_io_and_records": rest}.items()}
+    p = prof["parts_s"]
+    parts = {"jsbsim_step": p["jsbsim_step"], "gear_property_io_and_python": p["gear_update"] - p["wheel_program"],
+             "wheel_program_compiled": p["wheel_program"],
+             "run_loop_state_and_records": prof["wall_s"] - p["jsbsim_step"] - p["gear_update"]}
+    figures["detailed_profile_us_per_step"] = {k: 1e6 * v / prof["steps"] for k, v in parts.items()}
     figures["gear_plugin_run_process_s"] = process_time()
     figures["startup_process_s"] = process_time("--set", "simulation.time_limit_s=0.01", "--no-plots")
     figures["accuracy"] = accuracy()

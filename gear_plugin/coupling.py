@@ -177,7 +177,9 @@ class DetailedGear:
             p.set(f"{f}/location-x-in", tab[k, contact.GX])
             p.set(f"{f}/location-y-in", tab[k, contact.GY])
             self._out_nodes += [p.node(f"{f}/x"), p.node(f"{f}/y"), p.node(f"{f}/location-z-in")]
-        self._step = self.bank.program(contact.wheel_inputs, contact.wheel_forces, RECORDED)
+        # the compiled per-step update of all wheels (bench/rto_speed.py times it on its own)
+        self.wheel_program = self.bank.program(contact.wheel_inputs, contact.wheel_forces, RECORDED)
+        self._substeps = self.sc.gear.substeps
         self._steer_cmd = math.radians(self.sc.controls.nose_steering_deg)
         self.ac.fdm["fcs/steer-cmd-norm"] = 0.0
 
@@ -193,7 +195,7 @@ class DetailedGear:
                 tab[first:end, contact.DELTA] = steering.step(self._steer_cmd, dt)
         if self._at_onset is None and (demand[0] > 0.0 or demand[1] > 0.0):
             self._at_onset = self._energies()
-        bad = self._step(ctx, tab, dt, self.sc.gear.substeps, record)
+        bad = self.wheel_program(ctx, tab, dt, self._substeps, record)
         if bad >= 0:
             inp = self.bank.inputs
             self._guard(self.wheels[bad], float(inp[bad, 0]), float(inp[bad, 1]), self.ac.time_s())
