@@ -31,7 +31,7 @@ ROW_WP, ROW_Y, ROW_ACC, ROW_REC, ROW_FIXED = 0, 3, 6, 9, 9 + N_REC
 OK, LOST_COMPLIANCE, BAD_BRAKE_POWER = 0, 1, 2
 
 COMPILED = ("tyre_g", "implicit_step", "station_step", "row_step", "one_step", "bank_step")
-ENTRY_POINTS = ("one_step", "bank_step")   # called from Python; the others are inlined into them
+INLINED = ("station_step", "row_step")   # inlined into their compiled callers: no array views passed per call
 
 # <kernel-slots>
 def tyre_evaluate(p, x0, x1, fz, vx, vy, omega, radius):
