@@ -13,6 +13,9 @@ The only code that talks to both sides. Per JSBSim step, for every wheel of ever
    (gear z + compression, wheel centre offset laterally), so braking and side forces give their
    pitching and yawing moments. The force set after step k acts during step k+1 (co-simulation lag).
 
+Steps 1-3 for all wheels are one compiled call (``WheelBank.program`` with the kernels of
+fdm/contact.py); this class reads and writes the JSBSim properties around it.
+
 JSBSim's friction, brakes and rolling resistance are switched off on the replaced units in the
 generated aircraft copy. The divergence guard stops the run on NaN, wheel-speed runaway or a normal
 load far beyond the aircraft weight, naming the wheel, the quantity and the time.
