@@ -162,8 +162,7 @@ class DetailedGear:
         force locations (x, y) are set here."""
         gr = self.ac.fdm.get_ground_reactions()
         units_ = sorted({w.index for w in self.wheels})
-        self._reads = [p.node(path) for path in contact.BODY_PROPERTIES] + [
-            p.node(f"gear/unit[{i}]/compression-ft") for i in units_]
+        self._state_paths = (*contact.BODY_PROPERTIES, *(f"gear/unit[{i}]/compression-ft" for i in units_))
         self._strut_units = [gr.get_gear_unit(i) for i in units_]
         self._ctx = np.zeros(contact.STRUT + 2 * len(units_))
         self._ctx[contact.MAX_FZ], self._ctx[contact.MARGIN] = OVERLOAD_FACTOR * self.weight_n, RUNAWAY_MARGIN_RADPS
@@ -186,12 +185,17 @@ class DetailedGear:
         self._steer_cmd = math.radians(self.sc.controls.nose_steering_deg)
         self.ac.fdm["fcs/steer-cmd-norm"] = 0.0
 
-    def apply(self, demand: tuple[float, float], dt: float, record: np.ndarray) -> None:
-        """Step every wheel over dt with the current aircraft state, write this step's channels (as
-        :meth:`channel_names`) into ``record``, set the forces for the next JSBSim step."""
+    def state_properties(self) -> tuple[str, ...]:
+        """The JSBSim properties ``apply`` needs each step (the run reads them with its own)."""
+        return self._state_paths
+
+    def apply(self, demand: tuple[float, float], dt: float, state: tuple[float, ...], record: np.ndarray) -> None:
+        """Step every wheel over dt with the current aircraft ``state`` (values of
+        :meth:`state_properties`), write this step's channels (as :meth:`channel_names`) into
+        ``record``, set the forces for the next JSBSim step."""
         ctx, tab = self._ctx, self._tab
         ctx[contact.DEMAND_L], ctx[contact.DEMAND_R] = demand
-        ctx[contact.BODY:self._fz_at] = [n.get_double_value() for n in self._reads]
+        ctx[contact.BODY:self._fz_at] = state
         ctx[self._fz_at:] = [u.get_body_z_force() for u in self._strut_units]
         for steering, first, end in self._steering:
             if steering.angle_rad != self._steer_cmd:   # (a steering at its command stays there)

@@ -90,7 +90,8 @@ class Simulation:
             self.t0 = self.aircraft.time_s()
             self.engines.configure(scenario.engines, self.t0)
             self.aircraft.set_rudder_deg(scenario.controls.rudder_deg)
-            self.state = AircraftState(self.aircraft)
+            self.state = AircraftState(self.aircraft, self.gear.state_properties())
+            self._gear_values = self.state.picker(self.gear.state_properties())
             self.left_main = slug(self.aircraft.left_main().name)
         except BaseException:
             self.close()
@@ -117,7 +118,7 @@ class Simulation:
                 speed = state.ground_speed_mps(raw)
                 demand = self.autobrake.update(t, sum(state.thrust_n(raw)), speed)
                 row = rows.next()
-                gear.apply((demand, demand), dt, row[width + 1:])
+                gear.apply((demand, demand), dt, self._gear_values(raw), row[width + 1:])
                 row[:width] = raw
                 row[width] = demand
                 if not math.isfinite(speed):

@@ -70,3 +70,15 @@ def test_row_store_keeps_rows_across_blocks():
     assert table.shape == (n, 3)
     assert np.array_equal(table[:, 0], np.arange(n)) and np.array_equal(table[:, 2], -np.arange(n))
     assert RowStore(2).array().shape == (0, 2)
+
+
+def test_extra_properties_are_read_once_and_picked_by_name(sim):
+    """A gear mode's per-step properties: those the state reads anyway are not read twice."""
+    aircraft = sim.aircraft
+    extra = ("velocities/p-rad_sec", "velocities/u-fps", "velocities/r-rad_sec")
+    state = st.AircraftState(aircraft, extra)
+    assert state.width == sim.state.width + 2
+    raw = state.read()
+    assert state.picker(extra)(raw) == tuple(aircraft.props.get(q) for q in extra)
+    assert state.picker(extra[1:2])(raw) == (raw[st.U],)
+    assert state.picker(())(raw) == ()

@@ -33,7 +33,10 @@ class JsbsimGear:
                     p.set(path, p.get(path) * WET_FRICTION_FACTOR)
         self._cmd = [p.node(f"fcs/{side}-brake-cmd-norm", create=True) for side in ("left", "right")]
 
-    def apply(self, demand: tuple[float, float], dt: float, record) -> None:
+    def state_properties(self) -> tuple[str, ...]:
+        return ()
+
+    def apply(self, demand: tuple[float, float], dt: float, state: tuple[float, ...], record) -> None:
         """Set the left / right brake demand (0..1) for the next JSBSim step (no channels to record)."""
         for node, value in zip(self._cmd, demand):
             node.set_double_value(value)

@@ -16,6 +16,9 @@ turns the stored columns into the SI channels of the time series, vectorised ove
 """
 from __future__ import annotations
 
+import operator
+from typing import Callable, Sequence
+
 import numpy as np
 
 from gear_plugin import units
@@ -32,19 +35,31 @@ _PER_GEAR = ("x-position", "y-position", "z-position", "compression-ft")
 
 
 class AircraftState:
-    """The raw per-step read of ``aircraft`` and its conversion to SI channels."""
+    """The raw per-step read of ``aircraft`` and its conversion to SI channels.
 
-    def __init__(self, aircraft: AircraftModel):
+    ``extra``: further properties someone else needs every step (the gear mode's); they are read
+    in the same pass, once, after the state's own, and :meth:`picker` gives them back by name.
+    """
+
+    def __init__(self, aircraft: AircraftModel, extra: Sequence[str] = ()):
         self.aircraft = aircraft
-        p = aircraft.props
         self.gears = [slug(c.name) for c in aircraft.bogeys()]
-        self._nodes = [p.node(path) for path in _SCALARS] + [
-            p.node(f"gear/unit[{c.index}]/{q}") for c in aircraft.bogeys() for q in _PER_GEAR]
+        paths = [*_SCALARS, *(f"gear/unit[{c.index}]/{q}" for c in aircraft.bogeys() for q in _PER_GEAR)]
+        paths += [q for q in dict.fromkeys(extra) if q not in paths]
+        self._index = {path: i for i, path in enumerate(paths)}
+        self._nodes = [aircraft.props.node(path) for path in paths]
         self.width = len(self._nodes)
 
     def read(self) -> list[float]:
-        """The raw values, in the order of :data:`_SCALARS` then 4 per BOGEY (x, y, z in, compression ft)."""
+        """The raw values: :data:`_SCALARS`, 4 per BOGEY (x, y, z in, compression ft), the extras."""
         return [node.get_double_value() for node in self._nodes]
+
+    def picker(self, paths: Sequence[str]) -> Callable[[list[float]], tuple[float, ...]]:
+        """A function taking a :meth:`read` list to the values of ``paths`` (read, or extras given)."""
+        if not paths:
+            return lambda raw: ()
+        get = operator.itemgetter(*(self._index[q] for q in paths))
+        return get if len(paths) > 1 else (lambda raw: (get(raw),))
 
     @staticmethod
     def ground_speed_mps(raw: list[float]) -> float:
