@@ -68,6 +68,11 @@ ERROR_SPEED = algo.ERROR_SPEED           # m/s, speed floor of that tolerance
 MAX_HALVINGS = algo.MAX_HALVINGS         # a sub-step is split into at most 2**6 = 64 pieces
 
 
+def _check_step(who: str, dt: float, n_sub: int) -> None:
+    if not (dt > 0.0 and n_sub >= 1):
+        raise ValueError(f"{who}: need dt > 0 and n_sub >= 1, got dt={dt!r}, n_sub={n_sub!r}")
+
+
 def _field(container: str, index: int, doc: str) -> property:
     def get(self):
         return float(getattr(self, container)[index])
@@ -208,8 +213,7 @@ class WheelStation:
     def step(self, fz: float, vx: float, vy: float, brake_current_a: float, reference_speed_mps: float,
              dt: float, n_sub: int) -> tuple[float, float, float]:
         """Advance dt (s) in n_sub sub-steps; return the mean (fx, fy, mz) in N, N, N·m."""
-        if not (dt > 0.0 and n_sub >= 1):
-            raise ValueError(f"wheel station: need dt > 0 and n_sub >= 1, got dt={dt!r}, n_sub={n_sub!r}")
+        _check_step("wheel station", dt, n_sub)
         if self.compiled:
             fx, fy, mz, status = self._mod.one_step(
                 self._W, self._lay, self._n_states, self._has_brake, self._has_antiskid, float(fz), float(vx),
@@ -295,8 +299,7 @@ class WheelBank:
 
     def step_inputs(self, dt: float, n_sub: int) -> None:
         """Step on ``inputs`` in place; the results are in ``out``."""
-        if not (dt > 0.0 and n_sub >= 1):
-            raise ValueError(f"wheel bank: need dt > 0 and n_sub >= 1, got dt={dt!r}, n_sub={n_sub!r}")
+        _check_step("wheel bank", dt, n_sub)
         dt, n_sub, inp, out = float(dt), int(n_sub), self.inputs, self.out
         for fn, w, lay, n_states, has_brake, has_antiskid, idx in self._groups:
             bad = fn(w, lay, n_states, has_brake, has_antiskid, idx, inp, dt, n_sub, out)
@@ -338,8 +341,7 @@ class WheelBank:
         prog = mod.program
 
         def run(ctx, tab, dt, n_sub, dst):
-            if not (dt > 0.0 and n_sub >= 1):
-                raise ValueError(f"wheel bank: need dt > 0 and n_sub >= 1, got dt={dt!r}, n_sub={n_sub!r}")
+            _check_step("wheel bank", dt, n_sub)
             kind, j = prog(ctx, tab, inp, out, *arrays, dt, n_sub, dst)
             if kind == 1:
                 self.stations[j]._raise(int(out[j, 3]))
