@@ -79,7 +79,7 @@ class Simulation:
             self.engines.configure(scenario.engines, self.t0, f"scenario {scenario.name}")
             self.aircraft.set_rudder_deg(scenario.controls.rudder_deg)
             self.state = AircraftState(self.aircraft, self.gear.state_properties())
-            self._gear_values = self.state.picker(self.gear.state_properties())
+            self.gear.bind_state(self.state.columns(self.gear.state_properties()))
             self.left_main = slug(self.aircraft.left_main().name)
             self.procedure: Procedure = make_procedure(scenario)
             self.procedure.bind(self.aircraft, self.gear, self.t0)
@@ -106,9 +106,9 @@ class Simulation:
                 speed = state.ground_speed_mps(raw)
                 row = rows.next()
                 demand = proc.step(t, raw, speed, row[at_proc:])
-                gear.apply(demand, dt, self._gear_values(raw), row[width + 2:at_proc])
                 row[:width] = raw
                 row[width], row[width + 1] = demand   # (two scalar stores: cheaper than a slice)
+                gear.apply(demand, dt, row, row[width + 2:at_proc])
                 if not math.isfinite(speed):
                     raise SimulationError(f"aircraft state diverged (ground speed NaN) at t = {t:.3f} s")
                 if n_stop is None and proc.ended(t, speed):

@@ -190,8 +190,8 @@ def test_jsbsim_applies_the_gear_resultant_it_is_given():
         struts = {w.index for w in gear.wheels if w.index in gear.struts.by_index}
         record, worst = np.zeros(len(gear.channel_names())), 0.0
         for step in range(300):
-            raw = sim.state.read()
-            gear.apply((0.8, 0.8) if step > 100 else (0.0, 0.0), 1 / 200, sim._gear_values(raw), record)
+            raw = np.array(sim.state.read())
+            gear.apply((0.8, 0.8) if step > 100 else (0.0, 0.0), 1 / 200, raw, record)
             phi, theta, psi = (p.get(f"attitude/{a}-rad") for a in ("phi", "theta", "psi"))
             dcm = np.array(body_to_ned(phi, theta, psi))
             fdm.run()

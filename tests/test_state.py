@@ -72,13 +72,13 @@ def test_row_store_keeps_rows_when_it_grows():
     assert RowStore(2).array().shape == (0, 2)
 
 
-def test_extra_properties_are_read_once_and_picked_by_name(sim):
+def test_extra_properties_are_read_once_and_found_by_name(sim):
     """A gear mode's per-step properties: those the state reads anyway are not read twice."""
     aircraft = sim.aircraft
     extra = ("velocities/p-rad_sec", "velocities/u-fps", "velocities/r-rad_sec")
     state = st.AircraftState(aircraft, extra)
     assert state.width == sim.state.width + 2
     raw = state.read()
-    assert state.picker(extra)(raw) == tuple(aircraft.props.get(q) for q in extra)
-    assert state.picker(extra[1:2])(raw) == (raw[st.U],)
-    assert state.picker(())(raw) == ()
+    assert tuple(raw[c] for c in state.columns(extra)) == tuple(aircraft.props.get(q) for q in extra)
+    assert state.columns(extra[1:2]) == (st.U,)
+    assert state.columns(()) == ()

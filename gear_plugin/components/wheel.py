@@ -346,37 +346,57 @@ class WheelBank:
 
     _ROW_START = {"_y": algo.ROW_Y, "_acc": algo.ROW_ACC, "_rec": algo.ROW_REC}
 
-    def program(self, before: Callable, after: Callable, names: Sequence[str]) -> Callable:
+    def program(self, before: Callable, after: Callable, names: Sequence[str],
+                gather: Sequence[tuple[int, int]] = (), ctx_records: Sequence[int] = ()) -> Callable:
         """One step of the bank between two caller kernels, as one compiled call when it can be.
 
-        Returns ``run(ctx, tab, dt, n_sub, dst) -> int``: ``before(ctx, tab, inputs)`` (fills the
-        inputs), the step, the records ``names`` into ``dst`` (as :meth:`recorder`), then
+        Returns ``run(ctx, tab, dt, n_sub, dst, src=None) -> int``: ctx[c] = src[s] for each (s, c)
+        of ``gather`` (the caller's per-step inputs, e.g. its state row), ``before(ctx, tab, inputs)``
+        (fills the inputs), the step, the records ``names`` into ``dst`` (as :meth:`recorder`), then
         ``after(ctx, tab, inputs, out)``, whose result it returns (the caller's convention; a failed
-        station raises as in :meth:`step_inputs`). ``before`` and ``after`` are module-level kernels
-        (:func:`gear_plugin.jit.kernel`) over float arrays ``ctx``, ``tab`` of the caller's layout. With every
-        station compiled it is one generated numba function (jit.codegen.program_module); otherwise the
-        same sequence in Python.
+        station raises as in :meth:`step_inputs`), and last ctx[``ctx_records``] into ``dst`` after the
+        wheel records. ``before`` and ``after`` are module-level kernels (:func:`gear_plugin.jit.kernel`)
+        over float arrays ``ctx``, ``tab`` of the caller's layout. With every station compiled it is
+        one generated numba function (jit.codegen.program_module); otherwise the same sequence in Python.
+        ``dt`` and ``n_sub`` are checked once per ``dt`` value (a run keeps its step).
         """
         inp, out = self.inputs, self.out
+        gather = tuple((int(s), int(c)) for s, c in gather)
+        ctx_records = tuple(int(c) for c in ctx_records)
+        at = len(names) * len(self.stations)
+        src_at, ctx_at = (np.array(v, dtype=np.int64) for v in (zip(*gather) if gather else ((), ())))
+        rec_from = np.array(ctx_records, dtype=np.int64)
+        no_src = np.zeros(0)
+        checked = [None]
+
+        def check(dt, n_sub):
+            if (dt, n_sub) != checked[0]:
+                _check_step("wheel bank", dt, n_sub)
+                checked[0] = (dt, n_sub)
+
         if self._interpreted or not self._groups:
             fill = self.recorder(names)
 
-            def run(ctx, tab, dt, n_sub, dst):
+            def run(ctx, tab, dt, n_sub, dst, src=no_src):
+                check(dt, n_sub)
+                ctx[ctx_at] = src[src_at]
                 before(ctx, tab, inp)
                 self.step_inputs(dt, n_sub)
                 fill(dst)
-                return after(ctx, tab, inp, out)
+                bad = after(ctx, tab, inp, out)
+                dst[at:at + rec_from.size] = ctx[rec_from]
+                return bad
             return run
         mod = program_module(
             [ProgramGroup(g.shape.module, (g.shape.layout, g.shape.n_states, g.shape.has_brake, g.shape.has_antiskid),
                           tuple(g.members.tolist())) for g in self._groups],
-            tuple(self._column(q).column for q in names), before, after)
+            tuple(self._column(q).column for q in names), before, after, gather, ctx_records)
         arrays = [g.rows for g in self._groups]
         prog = mod.program
 
-        def run(ctx, tab, dt, n_sub, dst):
-            _check_step("wheel bank", dt, n_sub)
-            kind, j = prog(ctx, tab, inp, out, *arrays, dt, n_sub, dst)
+        def run(ctx, tab, dt, n_sub, dst, src=no_src):
+            check(dt, n_sub)
+            kind, j = prog(ctx, tab, inp, out, *arrays, dt, n_sub, src, dst)
             if kind == 1:
                 self.stations[j]._raise(int(out[j, 3]))
             return j

@@ -20,8 +20,7 @@ Row layout: the scalars, each engine's power setting and thrust (lbf; SETTINGS_A
 """
 from __future__ import annotations
 
-import operator
-from typing import Callable, Sequence
+from typing import Sequence
 
 import numpy as np
 
@@ -42,7 +41,7 @@ class AircraftState:
     """The raw per-step read of ``aircraft`` and its conversion to SI channels.
 
     ``extra``: further properties someone else needs every step (the gear mode's); they are read
-    in the same pass, once, after the state's own, and :meth:`picker` gives them back by name.
+    in the same pass, once, after the state's own, and :meth:`columns` says where they are.
     """
 
     def __init__(self, aircraft: AircraftModel, extra: Sequence[str] = ()):
@@ -63,12 +62,9 @@ class AircraftState:
         compression ft), the extras."""
         return [node.get_double_value() for node in self._nodes]
 
-    def picker(self, paths: Sequence[str]) -> Callable[[list[float]], tuple[float, ...]]:
-        """A function taking a :meth:`read` list to the values of ``paths`` (read, or extras given)."""
-        if not paths:
-            return lambda raw: ()
-        get = operator.itemgetter(*(self._index[q] for q in paths))
-        return get if len(paths) > 1 else (lambda raw: (get(raw),))
+    def columns(self, paths: Sequence[str]) -> tuple[int, ...]:
+        """Where the values of ``paths`` (read, or extras given) are in a :meth:`read` row."""
+        return tuple(self._index[q] for q in paths)
 
     @staticmethod
     def ground_speed_mps(raw: list[float]) -> float:

@@ -7,10 +7,12 @@ landing-gear component models (``detailed``). The run uses a gear mode in this o
    (lxml root element), e.g. to switch off JSBSim's friction and add external forces;
 2. ``attach(aircraft)`` once the JSBSim model exists: build the components, take property handles;
 3. ``state_properties()``: the JSBSim properties the mode needs every step (read by the run, in its
-   own pass, together with the aircraft state);
-4. per JSBSim step (dt, s): ``apply(demand, dt, state, record)`` with the left/right brake demand
-   (0..1), the values of ``state_properties()`` (raw JSBSim units) and a row view ``record`` to
-   fill with this step's channels (as ``channel_names()``, SI); then JSBSim steps;
+   own pass, together with the aircraft state); ``bind_state(columns)``: where the run's raw state
+   row holds them (column q: property q);
+4. per JSBSim step (dt, s): ``apply(demand, dt, raw, record)`` with the left/right brake demand
+   (0..1), the run's raw state row ``raw`` (a float array, JSBSim units: the values of
+   ``state_properties()`` at their columns) and a row view ``record`` to fill with this step's
+   channels (as ``channel_names()``, SI); then JSBSim steps;
 5. after the run: ``summary(series)`` (the whole run's SI series by channel name) adds the mode's
    figures to the run summary; ``close()`` frees resources (also after a failed run; idempotent).
 """
@@ -42,10 +44,13 @@ class GearMode(Protocol):
     def state_properties(self) -> tuple[str, ...]:
         """JSBSim property paths whose values ``apply`` receives each step, in this order."""
 
-    def apply(self, demand: tuple[float, float], dt: float, state: tuple[float, ...], record: np.ndarray) -> None:
-        """One JSBSim step of dt (s): left/right brake demand (0..1), the ``state_properties`` values;
-        write this step's channels into ``record`` (len(channel_names()) floats); set what JSBSim
-        needs for its next step."""
+    def bind_state(self, columns: tuple[int, ...]) -> None:
+        """The columns of the run's raw state row holding the ``state_properties`` (in their order)."""
+
+    def apply(self, demand: tuple[float, float], dt: float, raw: np.ndarray, record: np.ndarray) -> None:
+        """One JSBSim step of dt (s): left/right brake demand (0..1), the run's raw state row (the
+        ``state_properties`` values at the ``bind_state`` columns); write this step's channels into
+        ``record`` (len(channel_names()) floats); set what JSBSim needs for its next step."""
 
     def channel_names(self) -> list[str]:
         """Names (with their SI unit suffix) of the per-step channels ``apply`` records."""

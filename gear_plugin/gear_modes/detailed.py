@@ -200,7 +200,6 @@ class DetailedGear:
         self._ctx[[contact.REF_MODE, contact.REF_DECEL, contact.V_REF]] = (
             contact.REFERENCE_MODES.index(g.antiskid_reference), g.antiskid_reference_decel_mps2,
             self.sc.initial.ground_speed_mps)
-        self._fz_at = contact.STRUT + len(units_)
         self._ctx[contact.TYRE_MOMENT] = float(self.sc.gear.tyre_moment)
         self._tab = tab = np.zeros((len(self.wheels), contact.COLUMNS))
         for k, w in enumerate(self.wheels):
@@ -212,12 +211,10 @@ class DetailedGear:
         # the resultant (ctx[contact.GEAR_FORCE]): direction vectors scaled by unit magnitudes
         p.set(f"external_reactions/{GEAR_FORCE}/magnitude", 1.0)
         p.set(f"external_reactions/{GEAR_MOMENT}/magnitude-lbsft", 1.0)
-        self._out_nodes = [p.node(f"external_reactions/{GEAR_FORCE}/{a}") for a in "xyz"] + \
-                          [p.node(f"external_reactions/{GEAR_MOMENT}/{a}") for a in "lmn"]
+        self._setters = [p.node(f"external_reactions/{GEAR_FORCE}/{a}").set_double_value for a in "xyz"] + \
+                        [p.node(f"external_reactions/{GEAR_MOMENT}/{a}").set_double_value for a in "lmn"]
         self.struts.bind(self._ctx, units_, p)
         self._bind_legs(units_)
-        # the compiled per-step update of all wheels (bench/rto_speed.py times it on its own)
-        self.wheel_program = self.bank.program(contact.wheel_inputs, contact.wheel_forces, RECORDED)
         self._substeps = self.sc.gear.substeps
         self._bind_steering()
         self.ac.fdm["fcs/steer-cmd-norm"] = 0.0
@@ -269,7 +266,6 @@ class DetailedGear:
         self._ctx_records = np.concatenate([angle_torque, np.arange(struts.start, struts.stop),
                                             np.arange(legs, legs + contact.N_LEG_RECORDS * len(self._units))]
                                            ).astype(np.int64)
-        self._ctx_record_at = len(RECORDED) * len(self.wheels)
 
     def set_steering_orders(self, tiller: float, pedals: float) -> None:
         """The pilot's tiller and pedal orders (fractions of full, + right) for every steered unit,
@@ -287,25 +283,37 @@ class DetailedGear:
         """The JSBSim properties ``apply`` needs each step (the run reads them with its own)."""
         return self._state_paths
 
-    def apply(self, demand: tuple[float, float], dt: float, state: tuple[float, ...], record: np.ndarray) -> None:
-        """Step every wheel over dt with the current aircraft ``state`` (values of
-        :meth:`state_properties`), write this step's channels (as :meth:`channel_names`) into
-        ``record``, set the forces for the next JSBSim step."""
+    def bind_state(self, columns: tuple[int, ...]) -> None:
+        """The columns of the run's raw row holding :meth:`state_properties`: the compiled per-step
+        update of all wheels copies them into ctx itself, and writes the steering, strut and leg records
+        after the wheels' (bench/rto_speed.py times ``wheel_program`` on its own)."""
+        gather = [(col, contact.BODY + q) for q, col in enumerate(columns)]
+        self.wheel_program = self.bank.program(contact.wheel_inputs, contact.wheel_forces, RECORDED,
+                                               gather, self._ctx_records)
+
+    def apply(self, demand: tuple[float, float], dt: float, raw: np.ndarray, record: np.ndarray) -> None:
+        """Step every wheel over dt with the current aircraft state (``raw``: the run's raw row, the
+        values of :meth:`state_properties` at the columns given to :meth:`bind_state`), write this
+        step's channels (as :meth:`channel_names`) into ``record``, set the forces for the next JSBSim step."""
         ctx, tab = self._ctx, self._tab
         ctx[contact.DEMAND_L], ctx[contact.DEMAND_R] = demand
-        ctx[contact.BODY:self._fz_at] = state
         ctx[contact.DT] = dt
         if self._strut_units:
             ctx[self._strut_at] = [u.get_body_z_force() for u in self._strut_units]
         if self._at_onset is None and (demand[0] > 0.0 or demand[1] > 0.0):
             self._at_onset = self._energies()
-        bad = self.wheel_program(ctx, tab, dt, self._substeps, record)
+        bad = self.wheel_program(ctx, tab, dt, self._substeps, record, raw)
         if bad >= 0:
             inp = self.bank.inputs
             self._guard(self.wheels[bad], float(inp[bad, 0]), float(tab[bad, contact.V_PEAK]), self.ac.time_s())
-        record[self._ctx_record_at:] = ctx[self._ctx_records]
-        for node, value in zip(self._out_nodes, ctx[contact.GEAR_FORCE].tolist()):
-            node.set_double_value(value)
+        fx, fy, fz, ml, mm, mn = ctx[contact.GEAR_FORCE].tolist()   # the resultant: six property writes,
+        x, y, z, l, m, n = self._setters                            # unrolled (a loop costs 1.5 times more)
+        x(fx)
+        y(fy)
+        z(fz)
+        l(ml)
+        m(mm)
+        n(mn)
 
     def _current_at_full(self, station: WheelStation) -> float:
         if station.actuator is None:

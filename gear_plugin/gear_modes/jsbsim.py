@@ -52,12 +52,15 @@ class JsbsimGear:
     def state_properties(self) -> tuple[str, ...]:
         return ("velocities/vg-fps",) if self._wet else ()
 
-    def apply(self, demand: tuple[float, float], dt: float, state: tuple[float, ...], record: np.ndarray) -> None:
+    def bind_state(self, columns: tuple[int, ...]) -> None:
+        self._vg_at = columns[0] if columns else None
+
+    def apply(self, demand: tuple[float, float], dt: float, raw: np.ndarray, record: np.ndarray) -> None:
         """Set the left / right brake demand (0..1) for the next JSBSim step (no channels to record)."""
         for node, value in zip(self._cmd, demand):
             node.set_double_value(value)
         if self._wet:
-            factor = wet_mu_max_kernel(state[0] * units.FT, self.sc.checks.tyre_pressure_psi) / WET_REFERENCE_MU
+            factor = wet_mu_max_kernel(raw[self._vg_at] * units.FT, self.sc.checks.tyre_pressure_psi) / WET_REFERENCE_MU
             for node, dry in self._wet:
                 node.set_double_value(dry * factor)
 

@@ -116,20 +116,23 @@ _PROGRAMS: dict[tuple, ModuleType] = {}
 
 
 def program_module(groups: Sequence[ProgramGroup], cols: tuple[int, ...], before: Callable,
-                   after: Callable) -> ModuleType:
+                   after: Callable, gather: tuple[tuple[int, int], ...] = (),
+                   ctx_records: tuple[int, ...] = ()) -> ModuleType:
     """The compiled *program* for these groups, records and hooks: one call per step doing
 
-        before(ctx, tab, inp); every group's bank_step (in order); records; after(ctx, tab, inp, out)
+        gather; before(ctx, tab, inp); every group's bank_step (in order); records;
+        after(ctx, tab, inp, out); ctx records
 
     Group g's ``bank_step(W_g, *constants, indices, inp, dt, n_sub, out)`` returns the first of its
     rows that failed, or -1. ``cols`` are the row columns recorded; ``before``/``after`` module-level
-    kernels. The generated ``program(ctx, tab, inp, out, W_0, W_1, ..., dt, n_sub, dst)`` returns
+    kernels. The generated ``program(ctx, tab, inp, out, W_0, W_1, ..., dt, n_sub, src, dst)`` returns
     (0, −1) when all went well, (1, j) when row j failed (stopping there), (2, k) when ``after``
-    returned k ≥ 0; it writes dst[q·n + j] = W_g[row of j, cols[q]] for every row j (the records of
-    the step, column-major).
+    returned k ≥ 0. It first copies ctx[c] = src[s] for every (s, c) of ``gather`` (the caller's
+    inputs, e.g. its state row); it writes dst[q·n + j] = W_g[row of j, cols[q]] for every row j (the
+    records of the step, column-major), and after ``after`` dst[len(cols)·n + q] = ctx[ctx_records[q]].
     """
     key = (tuple((g.module.__name__, g.constants, g.indices) for g in groups), cols,
-           before.__module__, before.__qualname__, after.__module__, after.__qualname__)
+           before.__module__, before.__qualname__, after.__module__, after.__qualname__, gather, ctx_records)
     mod = _PROGRAMS.get(key)
     if mod is not None:
         return mod
@@ -139,8 +142,11 @@ def program_module(groups: Sequence[ProgramGroup], cols: tuple[int, ...], before
             f"from {before.__module__} import {before.__qualname__} as _before",
             f"from {after.__module__} import {after.__qualname__} as _after",
             f"_COLS = {cols!r}"]
-    body = [f"def program(ctx, tab, inp, out, {ws}, dt, n_sub, dst):", "    _before(ctx, tab, inp)",
-            "    n = inp.shape[0]"]
+    body = [f"def program(ctx, tab, inp, out, {ws}, dt, n_sub, src, dst):"]
+    if gather:   # (numba cannot index an empty tuple: the loops exist only when there is something to copy)
+        head += [f"_FROM = {_literal(tuple(s for s, _ in gather))}", f"_INTO = {_literal(tuple(c for _, c in gather))}"]
+        body += [f"    for q in range({len(gather)}):", "        ctx[_INTO[q]] = src[_FROM[q]]"]
+    body += ["    _before(ctx, tab, inp)", "    n = inp.shape[0]"]
     for g, grp in enumerate(groups):
         head += [f"from {grp.module.__name__} import bank_step as _bank{g}", f"_IDX{g} = {grp.indices!r}"]
         args = []
@@ -154,7 +160,12 @@ def program_module(groups: Sequence[ProgramGroup], cols: tuple[int, ...], before
                  "    if bad >= 0:", f"        return 1, _IDX{g}[bad]",
                  f"    for k in range(W{g}.shape[0]):", f"        for q in range({len(cols)}):",
                  f"            dst[q * n + _IDX{g}[k]] = W{g}[k, _COLS[q]]"]
-    body += ["    bad = _after(ctx, tab, inp, out)", "    if bad >= 0:", "        return 2, bad", "    return 0, -1"]
+    body += ["    bad = _after(ctx, tab, inp, out)", "    if bad >= 0:", "        return 2, bad"]
+    if ctx_records:
+        head.append(f"_CTX_RECORDS = {_literal(tuple(ctx_records))}")
+        body += [f"    at = {len(cols)} * n", f"    for q in range({len(ctx_records)}):",
+                 "        dst[at + q] = ctx[_CTX_RECORDS[q]]"]
+    body += ["    return 0, -1"]
     source = "\n".join([*head, "", "", *body, "", "", jit_line("program")])
     mod = load_generated("gp_program", source, dependencies([before, after]))
     _PROGRAMS[key] = mod

@@ -195,8 +195,9 @@ def _contact_arrays(n_units: int = 2):
 
 
 def test_bank_program_compiled_equals_the_sequence_in_python():
-    """WheelBank.program: the generated single call (contact kernels + groups + records) against the
-    same steps run one by one in Python on interpreted stations."""
+    """WheelBank.program: the generated single call (state gather + contact kernels + groups + records
+    + ctx records) against the same steps run one by one in Python on interpreted stations; the
+    gathered input is the one the kernels see, the ctx records are ctx's values after the step."""
     from gear_plugin.fdm import contact as c
     from gear_plugin.gear_modes.detailed import RECORDED
 
@@ -210,17 +211,20 @@ def test_bank_program_compiled_equals_the_sequence_in_python():
         for s in stations:
             s.reset(36.0 / s.wheel.radius)
         bank = WheelBank(stations)
-        step = bank.program(c.wheel_inputs, c.wheel_forces, RECORDED)
+        kept = (c.U, c.GEAR_FORCE.start, c.GEAR_FORCE.start + 5)
+        step = bank.program(c.wheel_inputs, c.wheel_forces, RECORDED, gather=[(1, c.U)], ctx_records=kept)
         ctx, tab = _contact_arrays()
-        rows = []
+        rows, n = [], len(RECORDED) * 6
         for k in range(200):
-            ctx[c.U] = 118.0 - 0.3 * k
-            dst = np.empty(len(RECORDED) * 6)
-            assert step(ctx, tab, 1 / 200, 1, dst) == -1
+            src = np.array([-1.0, 118.0 - 0.3 * k])     # the state row: only column 1 is gathered
+            dst = np.empty(n + len(kept))
+            assert step(ctx, tab, 1 / 200, 1, dst, src) == -1
+            assert ctx[c.U] == src[1]
             rows.append(np.concatenate([dst, tab.ravel(), bank.inputs.ravel(), bank.out.ravel()]))
-        _close(dst, np.concatenate([bank.record(q) for q in RECORDED]), rel=0.0, abs_=0.0)
+        _close(dst[:n], np.concatenate([bank.record(q) for q in RECORDED]), rel=0.0, abs_=0.0)
+        _close(dst[n:], ctx[list(kept)], rel=0.0, abs_=0.0)
         ctx[c.STRUT + 2] = math.nan                     # the nose strut's load diverges
-        rows.append([step(ctx, tab, 1 / 200, 1, np.empty(len(RECORDED) * 6))])
+        rows.append([step(ctx, tab, 1 / 200, 1, np.empty(n + len(kept)), src)])
         runs.append(np.concatenate(rows))
     _close(runs[0], runs[1])
     assert runs[0][-1] == 0                             # the screen names the first nose wheel
