@@ -2,6 +2,7 @@
 (components/antiskid_efficiency.py) against closed forms; the summary figure of an RTO."""
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import numpy as np
@@ -91,6 +92,50 @@ def test_peak_mu_of_the_magic_formula_is_its_peak_factor_inside_the_grid():
     tyre = build("tyre", "pacejka_dry", {"mu_x": 0.8, "mu_scale": 1.0})
     for v in (10.0, 40.0, 70.0):
         assert peak_braking_mu(tyre, 120_000.0, v, RADIUS_MAIN) == pytest.approx(0.8, rel=1e-7)
+
+
+class _RelaxedMagicFormula:
+    """A plug-in tyre without kernels (the interpreted path), one state: the slip ratio relaxed over
+    σ = 0.5 m, dx/dt = (λ − x)|vx|/σ, and fx = −fz·D·sin(C·atan(B·x)) braking. Steady x = λ; the
+    peak over slip is D exactly, at λ = −tan(π/2C)/B."""
+
+    n_states, D, B, C, SIGMA = 1, 0.7, 9.0, 1.9, 0.5
+
+    def initial_state(self):
+        return np.zeros(1)
+
+    def derivative(self, state, fz, vx, vy, omega, radius):
+        lam = (omega * radius - vx) / abs(vx)
+        return np.array([(lam - state[0]) * abs(vx) / self.SIGMA])
+
+    def evaluate(self, state, fz, vx, vy, omega, radius):
+        x = float(state[0])
+        return (fz * self.D * math.sin(self.C * math.atan(self.B * x)), 0.0, 0.0, x, 0.0)
+
+
+def test_peak_mu_of_a_plug_in_tyre_is_its_closed_form():
+    """The interpreted template over a tyre object's methods: Newton finds the relaxed state's steady
+    value (fx_ss at λ is the closed form), the search finds the peak D, off the slip grid."""
+    from gear_plugin.components.antiskid_efficiency import steady_fx
+
+    tyre = _RelaxedMagicFormula()
+    lam = -0.05
+    fx = steady_fx(tyre, 80_000.0, 40.0, (1.0 + lam) * 40.0 / RADIUS_MAIN, RADIUS_MAIN)
+    assert fx == pytest.approx(80_000.0 * 0.7 * math.sin(1.9 * math.atan(9.0 * lam)), rel=1e-9)
+    assert peak_braking_mu(tyre, 80_000.0, 40.0, RADIUS_MAIN) == pytest.approx(0.7, rel=1e-9)
+
+
+@pytest.mark.parametrize("variant", ["lugre_dry", "brush_dry", "lugre_wet"])
+def test_compiled_peak_search_equals_the_interpreted_one(variant):
+    """The compiled template over a model's kernels and the interpreted one over its methods agree
+    (the same algorithm, written once) for the dynamic tyres, at a low and a high speed."""
+    from gear_plugin.components import antiskid_efficiency as ae
+
+    tyre = build("tyre", variant, {})
+    grid = ae._SLIP_GRID
+    for v in (8.0, 65.0):
+        interpreted = ae._interpreted().peak_mu(tyre, 2, 0.0, 0.0, 90_000.0, v, RADIUS_MAIN, grid)
+        assert peak_braking_mu(tyre, 90_000.0, v, RADIUS_MAIN) == pytest.approx(interpreted, rel=1e-12)
 
 
 def test_efficiency_is_the_ratio_of_the_means_over_regulated_samples():

@@ -8,9 +8,10 @@ fz (N), ground speed v (m/s), straight running (vy = 0):
 fx_ss the steady-state longitudinal force: the tyre's states x (``derivative``) driven to rest at the
 fixed inputs by Newton's method on dx/dt = 0 (finite-difference Jacobian; until the residual is below
 1e-9 of the first one; the brush and LuGre state equations are affine in x, one step solves them),
-then ``evaluate``. The maximum: a grid in λ (geometric
-towards λ = 0, where the peaks of aircraft tyres lie, and linear to lock), refined by a bounded scalar
-search between the neighbours of the best grid point.
+then ``evaluate``. The maximum: a grid in λ (geometric towards λ = 0, where the peaks of aircraft
+tyres lie, and linear to lock), refined by a golden-section search between the neighbours of the best
+grid point. Both are written once, in templates/tyre_peak.py: compiled over the model's kernels for a
+built-in tyre, interpreted over the object's methods for any other (a plug-in, an FMU).
 
 Efficiency over the braking phase (samples with the wheel's brake demand > 0 and the ground speed above
 its antiskid's cut-out) where the antiskid regulates (its current below the demanded current, i.e. the
@@ -28,58 +29,63 @@ higher value is demonstrated.
 """
 from __future__ import annotations
 
+import functools
+from types import ModuleType
+from typing import Any
+
 import numpy as np
 
-N_SLIPS = 24         # grid points in λ (the bounded search refines between the best one's neighbours)
+from gear_plugin.components import _station_interpreted
+from gear_plugin.jit import jit_enabled
+from gear_plugin.jit.codegen import compiled_module, interpreted_module
+from gear_plugin.paths import package_path
+
+N_SLIPS = 24         # grid points in λ (the golden-section search refines between the best one's neighbours)
 N_SPEEDS = 8         # grid points in v across the braking phase
-_NEWTON_STEPS, _NEWTON_TOL = 8, 1e-9   # residual relative to the first one's
+TEMPLATE = package_path("components", "templates", "tyre_peak.py")
+_SLIP_GRID = -np.unique(np.concatenate([np.geomspace(1e-4, 0.3, N_SLIPS // 2), np.linspace(0.3, 1.0, N_SLIPS // 2)]))
+
+
+@functools.cache
+def _compiled(evaluate, rates) -> ModuleType:
+    """templates/tyre_peak.py over a model's ``evaluate`` and ``rates`` kernels, compiled."""
+    return compiled_module("gp_tyre_peak", TEMPLATE, {"tyre_evaluate": evaluate, "tyre_rates": rates},
+                           ("steady_fx", "slip_mu", "peak_mu"))
+
+
+@functools.cache
+def _interpreted() -> ModuleType:
+    """templates/tyre_peak.py over the tyre object's methods (``_station_interpreted``)."""
+    return interpreted_module("gear_plugin.components.templates.tyre_peak", TEMPLATE,
+                              {"tyre_evaluate": _station_interpreted.tyre_evaluate,
+                               "tyre_rates": _station_interpreted.tyre_rates})
+
+
+def _bound(tyre: Any) -> tuple[Any, ...]:
+    """(module, p, n_states, x0, x1) for the template's functions on ``tyre``: its kernels compiled when it
+    has them (and compilation is on), else its methods; x the start of the Newton iteration (its initial state)."""
+    x = np.zeros(2)
+    start = np.asarray(tyre.initial_state(), dtype=float)
+    if start.size > 2:
+        raise ValueError(f"tyre {type(tyre).__name__}: {start.size} states; μ_peak takes at most 2 (as the wheel station)")
+    x[:start.size] = start
+    kernels = getattr(type(tyre), "KERNELS", None)
+    if jit_enabled() and isinstance(kernels, dict) and {"evaluate", "rates"} <= kernels.keys():
+        return _compiled(kernels["evaluate"], kernels["rates"]), np.asarray(tyre.kernel_parameters(), dtype=float), \
+            start.size, x[0], x[1]
+    return _interpreted(), tyre, start.size, x[0], x[1]
 
 
 def steady_fx(tyre, fz: float, vx: float, omega: float, radius: float) -> float:
     """Steady-state longitudinal force of ``tyre`` at fz N, vx m/s, ω rad/s, R m (vy = 0), N."""
-    x = np.asarray(tyre.initial_state(), dtype=float)
-    first = None
-    for _ in range(_NEWTON_STEPS if x.size else 0):
-        d = tyre.derivative(x, fz, vx, 0.0, omega, radius)
-        size = max(abs(float(v)) for v in d)
-        first = size if first is None else first
-        if size <= _NEWTON_TOL * first:
-            break
-        columns = []
-        for i in range(x.size):
-            h = 1e-7 * max(1.0, abs(float(x[i])))
-            xh = x.copy()
-            xh[i] += h
-            columns.append((tyre.derivative(xh, fz, vx, 0.0, omega, radius) - d) / h)
-        x = x - _solve(columns, d)
-    return float(tyre.evaluate(x, fz, vx, 0.0, omega, radius)[0])
-
-
-def _solve(columns: list[np.ndarray], d: np.ndarray) -> np.ndarray:
-    """J⁻¹·d for the Jacobian J given by its columns: Cramer's rule for 1 or 2 states (a tenth of
-    numpy's general solve's cost at these sizes), LU otherwise."""
-    if len(columns) == 1:
-        return d / columns[0][0]
-    if len(columns) == 2:
-        (a, c), (b, e) = columns
-        det = a * e - b * c
-        return np.array([(e * d[0] - b * d[1]) / det, (a * d[1] - c * d[0]) / det])
-    return np.linalg.solve(np.column_stack(columns), d)
+    mod, p, n, x0, x1 = _bound(tyre)
+    return float(mod.steady_fx(p, n, x0, x1, float(fz), float(vx), float(omega), float(radius)))
 
 
 def peak_braking_mu(tyre, fz: float, v: float, radius: float) -> float:
     """μ_peak(fz, v) (module docstring): the largest steady braking coefficient over slip, -."""
-    from scipy.optimize import minimize_scalar   # here: the component library (and an exported FMU) stays light
-
-    def mu(lam: float) -> float:
-        return -steady_fx(tyre, fz, v, (1.0 + lam) * v / radius, radius) / fz
-
-    grid = -np.unique(np.concatenate([np.geomspace(1e-4, 0.3, N_SLIPS // 2), np.linspace(0.3, 1.0, N_SLIPS // 2)]))
-    values = np.array([mu(lam) for lam in grid])
-    i = int(np.argmax(values))
-    a, b = grid[min(i + 1, grid.size - 1)], grid[max(i - 1, 0)]   # the grid runs from −1e-4 down to −1: a < b
-    best = minimize_scalar(lambda lam: -mu(lam), bounds=(a, b), method="bounded", options={"xatol": 1e-6})
-    return float(max(values[i], -best.fun))
+    mod, p, n, x0, x1 = _bound(tyre)
+    return float(mod.peak_mu(p, n, x0, x1, float(fz), float(v), float(radius), _SLIP_GRID))
 
 
 def _tyre_key(tyre) -> tuple | None:

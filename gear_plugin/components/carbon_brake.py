@@ -235,8 +235,10 @@ def _crossing(t: np.ndarray, y: np.ndarray, level: float, rising: bool) -> float
     return float(t[i - 1] + (level - y[i - 1]) / (y[i] - y[i - 1]) * (t[i] - t[i - 1]))
 
 
+@functools.cache
 def _cooling_rows(duration_s: float) -> int:
-    """Rows the cooling loop writes for ``duration_s`` (its step sequence, counted), + 1 for the start."""
+    """Rows the cooling loop writes for ``duration_s`` (its step sequence, counted), + 1 for the start
+    (the same for every brake and fans setting of a run: counted once)."""
     t, h, n = 0.0, COOLING_FIRST_STEP_S, 1
     while t < duration_s:
         t += min(h, duration_s - t)
