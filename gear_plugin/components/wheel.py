@@ -367,18 +367,18 @@ class WheelBank:
         src_at, ctx_at = (np.array(v, dtype=np.int64) for v in (zip(*gather) if gather else ((), ())))
         rec_from = np.array(ctx_records, dtype=np.int64)
         no_src = np.zeros(0)
-        checked = [None]
+        checked = [math.nan, -1]   # the (dt, n_sub) last checked: the step's own test is two comparisons
 
         def check(dt, n_sub):
-            if (dt, n_sub) != checked[0]:
-                _check_step("wheel bank", dt, n_sub)
-                checked[0] = (dt, n_sub)
+            _check_step("wheel bank", dt, n_sub)
+            checked[:] = dt, n_sub
 
         if self._interpreted or not self._groups:
             fill = self.recorder(names)
 
             def run(ctx, tab, dt, n_sub, dst, src=no_src):
-                check(dt, n_sub)
+                if dt != checked[0] or n_sub != checked[1]:
+                    check(dt, n_sub)
                 ctx[ctx_at] = src[src_at]
                 before(ctx, tab, inp)
                 self.step_inputs(dt, n_sub)
@@ -395,7 +395,8 @@ class WheelBank:
         prog = mod.program
 
         def run(ctx, tab, dt, n_sub, dst, src=no_src):
-            check(dt, n_sub)
+            if dt != checked[0] or n_sub != checked[1]:
+                check(dt, n_sub)
             kind, j = prog(ctx, tab, inp, out, *arrays, dt, n_sub, src, dst)
             if kind == 1:
                 self.stations[j]._raise(int(out[j, 3]))
