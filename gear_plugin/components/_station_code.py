@@ -5,6 +5,8 @@ A component kind offers these kernels (``KERNELS`` of the model class, functions
 
     tyre      evaluate(p, x0, x1, fz, vx, vy, omega, radius) -> (fx, fy, mz, slip, slip_angle)
               rates(p, x0, x1, fz, vx, vy, omega, radius) -> (dx0, dx1)     (unused states are 0)
+              jacobian(p, x0, x1, fz, vx, vy, omega, radius) -> 9 partials (kinds.Tyre), optional:
+                  without it the slot returns NO_JACOBIAN and the template differences forward
     actuator  step(p, s, current_a, dt) -> force_n
     brake     capacity(p, s, clamp_n) -> N·m;  absorb(p, s, power_w, dt) -> status (0 ok);
               temperature(p, s) -> heat-sink temperature, K
@@ -29,9 +31,15 @@ from gear_plugin.paths import package_path
 
 TEMPLATE = package_path("components", "templates", "wheel_station.py")
 KIND_SLOTS = {kind: spec.slots for kind, spec in KINDS.items() if spec.slots}   # defined per kind in kinds.py
+OPTIONAL_SLOTS = {kind: spec.optional_slots for kind, spec in KINDS.items() if spec.slots}
 
 
-# -- no-op kernels for the slots of an unbraked wheel / a wheel without antiskid (never called) ---------
+# -- stand-ins: a tyre without a Jacobian; the slots of an unbraked wheel / a wheel without antiskid -------
+@kernel
+def no_tyre_jacobian(p, x0, x1, fz, vx, vy, omega, radius):
+    return _station_layout.NO_JACOBIAN
+
+
 @kernel
 def no_actuator_step(p, s, current_a, dt):
     return 0.0
@@ -57,9 +65,9 @@ def no_antiskid_current(p, s, demand_current_a, wheel_speed_mps, reference_speed
     return demand_current_a
 
 
-_NONE_KERNELS = {"actuator_step": no_actuator_step, "brake_capacity": no_brake_capacity,
-                 "brake_absorb": no_brake_absorb, "brake_temperature": no_brake_temperature,
-                 "antiskid_current": no_antiskid_current}
+_NONE_KERNELS = {"tyre_jacobian": no_tyre_jacobian, "actuator_step": no_actuator_step,
+                 "brake_capacity": no_brake_capacity, "brake_absorb": no_brake_absorb,
+                 "brake_temperature": no_brake_temperature, "antiskid_current": no_antiskid_current}
 
 
 def has_kernels(component: Any, kind: str) -> bool:
@@ -71,12 +79,14 @@ def has_kernels(component: Any, kind: str) -> bool:
 
 
 def _bindings(tyre: Any, actuator: Any, brake: Any, antiskid: Any) -> tuple[tuple[str, Callable], ...]:
-    """(slot name, kernel function) for this combination of components."""
+    """(slot name, kernel function) for this combination of components: the model's kernel, or
+    the stand-in of _NONE_KERNELS for an absent component or an optional kernel the model lacks."""
     out = []
     for kind, comp in (("tyre", tyre), ("actuator", actuator), ("brake", brake), ("antiskid", antiskid)):
-        for name in KIND_SLOTS[kind]:
+        kernels = {} if comp is None else type(comp).KERNELS
+        for name in KIND_SLOTS[kind] + OPTIONAL_SLOTS[kind]:
             slot = f"{kind}_{name}"
-            out.append((slot, _NONE_KERNELS[slot] if comp is None else type(comp).KERNELS[name]))
+            out.append((slot, kernels[name] if name in kernels else _NONE_KERNELS[slot]))
     return tuple(out)
 
 
@@ -95,5 +105,5 @@ def _compiled(bindings: tuple[tuple[str, Callable], ...]) -> ModuleType:
 def interpreted() -> ModuleType:
     """The station module with the slots bound to the component objects' methods (not compiled)."""
     slots = {f"{kind}_{name}": getattr(_station_interpreted, f"{kind}_{name}")
-             for kind, names in KIND_SLOTS.items() for name in names}
+             for kind, names in KIND_SLOTS.items() for name in names + OPTIONAL_SLOTS[kind]}
     return interpreted_module("gear_plugin.components.templates.wheel_station", TEMPLATE, slots)

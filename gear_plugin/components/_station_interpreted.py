@@ -6,6 +6,8 @@ is unused (the object keeps its own state).
 """
 from __future__ import annotations
 
+from gear_plugin.components._station_layout import NO_JACOBIAN
+
 
 def tyre_evaluate(p, x0, x1, fz, vx, vy, omega, radius):
     return p.evaluate([x0, x1][:p.n_states], fz, vx, vy, omega, radius)
@@ -17,6 +19,13 @@ def tyre_rates(p, x0, x1, fz, vx, vy, omega, radius):
         return 0.0, 0.0
     d = p.derivative([x0, x1][:n], fz, vx, vy, omega, radius)
     return float(d[0]), (float(d[1]) if n > 1 else 0.0)
+
+
+def tyre_jacobian(p, x0, x1, fz, vx, vy, omega, radius):
+    """The tyre object's ``jacobian`` (kinds.Tyre, optional), NO_JACOBIAN if it has none or returns None."""
+    jac = getattr(p, "jacobian", None)
+    j = None if jac is None else jac([x0, x1][:p.n_states], fz, vx, vy, omega, radius)
+    return NO_JACOBIAN if j is None else j
 
 
 def actuator_step(p, s, current_a, dt):

@@ -18,6 +18,9 @@ ROW_WP, ROW_Y, ROW_ACC, ROW_REC, ROW_FIXED = 0, 3, 6, 9, 9 + N_REC
 SEG_TYRE_P, SEG_ACTUATOR_P, SEG_ACTUATOR_S, SEG_BRAKE_P, SEG_BRAKE_S, SEG_ANTISKID_P, SEG_ANTISKID_S = range(7)
 # status codes returned by station_step
 OK, LOST_COMPLIANCE, BAD_BRAKE_POWER = 0, 1, 2
+# what the tyre_jacobian slot returns for a tyre without a Jacobian: the template then differences
+NO_JACOBIAN = (float("nan"),) * 9
 
-COMPILED = ("tyre_g", "implicit_step", "station_step", "row_step", "one_step", "bank_step")
+COMPILED = ("tyre_g", "fd_column", "fd_jacobian", "jacobian", "implicit_step", "station_step", "row_step",
+            "one_step", "bank_step")
 INLINED = ("station_step", "row_step")   # inlined into their compiled callers: no array views passed per call

@@ -9,6 +9,7 @@ A :class:`Kind` is what every model of the kind, an FMU filling its slot and an 
   ``OPTIONAL_OUTPUTS`` (``base.register`` sets the model's ``INPUTS``/``OUTPUTS`` from here);
 * ``slots``  the kernels a model offers for the compiled wheel station (``KERNELS`` keys; the station
   template's slot ``<kind>_<name>``), empty for kinds the station does not compile;
+  ``optional_slots`` those a model may leave out (the station then binds a stand-in, _station_code.py);
 * ``properties``  constants of the interface an FMU mapping gives (name -> (unit, required));
 * ``fmu``  whether an FMU can fill the slot / a variant be exported as an FMU.
 
@@ -39,6 +40,14 @@ class Tyre(Protocol):
     evaluate(state, fz, vx, vy, omega, radius) -> (fx N, fy N, mz N·m, slip -, slip_angle rad)
     derivative(state, fz, vx, vy, omega, radius) -> d(state)/dt, array of length n_states
     friction_bound(fz, vx, vy, omega, radius) -> N, an upper bound of |fx| and of |fy| for any state
+
+    Optional (not part of the runtime check; without it the wheel station differences evaluate and
+    derivative forward, n_states + 1 extra calls per implicit step):
+    jacobian(state, fz, vx, vy, omega, radius) -> 9 floats or None, the partials over y = (ω, x0, x1)
+        (dfx/dω N·s/rad, dfx/dx0, dfx/dx1 N per state unit, dr0/dω, dr0/dx0, dr0/dx1,
+         dr1/dω, dr1/dx0, dr1/dx1: rates r = derivative(...) per rad/s and per state unit),
+        of evaluate's fx and of derivative's entries, 0 for absent states; None: none at this model.
+        A kernel model gives it as ``KERNELS["jacobian"](p, x0, x1, fz, vx, vy, omega, radius)``.
     """
 
     n_states: int
@@ -142,6 +151,7 @@ class Kind:
     outputs: Mapping[str, str]
     required_outputs: tuple[str, ...]
     slots: tuple[str, ...] = ()
+    optional_slots: tuple[str, ...] = ()
     properties: Mapping[str, tuple[str, bool]] = field(default_factory=dict)
     fmu: bool = False
 
@@ -163,7 +173,7 @@ KINDS: dict[str, Kind] = {k.name: k for k in (
     Kind("tyre", Tyre,
          inputs={"fz": "N", "vx": "m/s", "vy": "m/s", "omega": "rad/s", "radius": "m"},
          outputs={"fx": "N", "fy": "N", "mz": "N*m", "slip": "1", "slip_angle": "rad"},
-         required_outputs=("fx", "fy"), slots=("evaluate", "rates"),
+         required_outputs=("fx", "fy"), slots=("evaluate", "rates"), optional_slots=("jacobian",),
          properties={"v_min": ("m/s", False)}, fmu=True),
     Kind("wheel", Wheel,
          inputs={"fx": "N", "fz": "N", "friction_torque": "N*m"}, outputs={"omega": "rad/s"},

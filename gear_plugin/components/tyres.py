@@ -27,6 +27,11 @@ Parameters: each model declares them once (``Parameters`` of ``Param``: unit, bo
 over the model's parameter vector ``kernel_parameters()``, read by name through the model's layout
 (``p[BrushP.relaxation_length_x]``: the declared parameters, then the derived values), the state
 (x0, x1) and the inputs; the methods call them, and a compiled wheel station compiles them.
+``_<model>_jacobian`` are the partials of evaluate's fx and of the rates over (ω, x0, x1) that the
+wheel station's implicit step needs (kinds.py, Tyre): written by hand on the branch each max, min,
+abs, the friction circle and the sliding limits take (at a tie: the branch the function takes); where
+a sliding speed or ωR is exactly 0 (a stuck or locked wheel) the one-sided derivative towards +ω, the
+side the station's forward difference saw.
 """
 from __future__ import annotations
 
@@ -85,6 +90,22 @@ def _limit(fx: float, fy: float, f_max: float) -> tuple[float, float]:
 
 
 @kernel
+def _limit_partial(fx: float, fy: float, f: float, f_max: float, dfx: float, dfy: float, df_max: float) -> float:
+    """∂/∂q of the limited fx of :func:`_limit` on its saturated branch (f = |(fx, fy)| > f_max):
+    ∂(f_max·fx/f) = u_x·∂f_max + (f_max/f)·(∂fx − u_x·(u_x·∂fx + u_y·∂fy)), u = (fx, fy)/f, from the
+    partials ∂fx, ∂fy, ∂f_max over one variable q, N per unit of q (no f³: finite at any load)."""
+    ux, uy = fx / f, fy / f
+    return ux * df_max + f_max / f * (dfx - ux * (ux * dfx + uy * dfy))
+
+
+@kernel
+def _speed_slope(vx: float, v: float, radius: float) -> float:
+    """∂v/∂ω of a sliding speed v = |(v_x, v_y)| with v_x = ωR − vx: R·v_x/v, and R at v = 0 (the
+    side towards +ω), m/rad."""
+    return radius * vx / v if v > 0.0 else radius
+
+
+@kernel
 def _low_speed_fade(speed: float, fade_speed: float) -> float:
     """½(1 + cos(π V/V_low)) for V < V_low, else 0 (Pacejka's low-speed damping weight), -."""
     if speed >= fade_speed:
@@ -132,6 +153,14 @@ class _TyreBase(Component):
         x0, x1 = self._xs(state)
         d = type(self).KERNELS["rates"](self._pv, x0, x1, fz, vx, vy, omega, radius)
         return np.array(d[:self.n_states])
+
+    def jacobian(self, state, fz, vx, vy, omega, radius) -> tuple[float, ...] | None:
+        """The model's ``KERNELS["jacobian"]`` at the state (kinds.Tyre), None if it has none."""
+        jac = type(self).KERNELS.get("jacobian")
+        if jac is None:
+            return None
+        x0, x1 = self._xs(state)
+        return jac(self._pv, x0, x1, fz, vx, vy, omega, radius)
 
 
 @kernel
@@ -231,6 +260,104 @@ def _brush_evaluate(p, x0, x1, fz, vx, vy, omega, radius):
     return fx, fy, mz, slip_ratio(vx, omega, radius, v_min), slip_angle(vx, vy, v_min)
 
 
+@kernel
+def _brush_mu_slope(p, mu, vsx, vy, vx, radius):
+    """∂μ/∂ω of :func:`_brush_mu` at its value μ: −(μ − mu_scale·μ_k)/v_st·∂v_sl/∂ω with the sliding
+    speed v_sl = |(v_sx, vy)| (:func:`_speed_slope`), s/rad."""
+    mu_k = surface_scale(p[BrushP.mu_scale], p[BrushP.wet_tyre_pressure], p[BrushP.wet_reference_mu], vx) \
+        * p[BrushP.mu_sliding]
+    return -(mu - mu_k) / p[BrushP.stribeck_velocity] * _speed_slope(vsx, hypot(vsx, vy), radius)
+
+
+@kernel
+def _sliding_limit(mu: float, dmu: float, stiffness: float) -> tuple[float, float]:
+    """(min(3μ/c, 1), its ∂/∂ω from dmu = ∂μ/∂ω): the brush's sliding limit of the transient slip, -."""
+    if 3.0 * mu / stiffness > 1.0:
+        return 1.0, 0.0
+    return 3.0 * mu / stiffness, 3.0 * dmu / stiffness
+
+
+@kernel
+def _brush_rates_partials(p, x0, x1, fz, vx, vy, omega, radius, mu, dmu):
+    """(∂ṙ_x/∂ω, ∂ṙ_x/∂λ', ∂ṙ_y/∂ω, ∂ṙ_y/∂β') of :func:`_brush_rates` (ṙ_x = dλ'/dt, ṙ_y = dβ'/dt;
+    ∂ṙ_x/∂β' = ∂ṙ_y/∂λ' = 0) at μ and dmu = ∂μ/∂ω, in 1/rad and 1/s:
+        σ_x ṙ_x = v_sx − r_x λ',  r_x = max(|vx|, |v_sx|/λ_s),  λ_s = min(3μ/c_λ, 1)
+        σ_y ṙ_y = vy − r_y β',    r_y = max(|vx|, |vy|/β_s),    β_s = min(3μ/(c_α h(fz)), 1)."""
+    sigma_x, sigma_y = p[BrushP.relaxation_length_x], p[BrushP.relaxation_length_y]
+    vsx = omega * radius - vx
+    avx = abs(vx)
+    lim_x, dlim_x = _sliding_limit(mu, dmu, p[BrushP.slip_stiffness])
+    lim_y, dlim_y = _sliding_limit(mu, dmu, p[BrushP.cornering_stiffness]
+                                   * cornering_load_factor(max(fz, 0.0), p[BrushP.cornering_peak_load]))
+    r_x, dr_x = avx, 0.0
+    if abs(vsx) / lim_x > avx:
+        r_x = abs(vsx) / lim_x
+        dr_x = (math.copysign(radius, vsx) * lim_x - abs(vsx) * dlim_x) / (lim_x * lim_x)
+    r_y, dr_y = avx, 0.0
+    if abs(vy) / lim_y > avx:
+        r_y = abs(vy) / lim_y
+        dr_y = -abs(vy) * dlim_y / (lim_y * lim_y)
+    return (radius - dr_x * x0) / sigma_x, -r_x / sigma_x, -dr_y * x1 / sigma_y, -r_y / sigma_y
+
+
+@kernel
+def _brush_jacobian(p, x0, x1, fz, vx, vy, omega, radius):
+    """Partials over y = (ω, λ', β') of :func:`_brush_evaluate`'s fx (N·s/rad, N, N) and of
+    :func:`_brush_rates` (see :func:`_brush_rates_partials`), the chain rule through the brush law
+    (s < 1 or full sliding), the low-speed damper (its weight depends on vx only) and the friction
+    circle, row by row: (∂fx/∂ω, ∂fx/∂λ', ∂fx/∂β', ∂ṙ_x/∂ω, ∂ṙ_x/∂λ', 0, ∂ṙ_y/∂ω, 0, ∂ṙ_y/∂β')."""
+    c_lam = p[BrushP.slip_stiffness]
+    sigma_x, sigma_y = p[BrushP.relaxation_length_x], p[BrushP.relaxation_length_y]
+    damping = p[BrushP.low_speed_damping]
+    mu_scale = surface_scale(p[BrushP.mu_scale], p[BrushP.wet_tyre_pressure], p[BrushP.wet_reference_mu], vx)
+    fz = max(fz, 0.0)
+    vsx = omega * radius - vx
+    mu = _brush_mu(p, vsx, vy, vx)
+    dmu = _brush_mu_slope(p, mu, vsx, vy, vx, radius)
+    c_y = p[BrushP.cornering_stiffness] * cornering_load_factor(fz, p[BrushP.cornering_peak_load])
+    sx, sy = c_lam * x0 / (3.0 * mu), -c_y * x1 / (3.0 * mu)
+    sx_w, sx_0 = -sx * dmu / mu, c_lam / (3.0 * mu)        # ∂s_x/∂β' = 0
+    sy_w, sy_1 = -sy * dmu / mu, -c_y / (3.0 * mu)         # ∂s_y/∂λ' = 0
+    s = hypot(sx, sy)
+    s_w = s_0 = s_1 = 0.0                                  # at s = 0 they multiply s_x = s_y = 0
+    if s > 0.0:
+        s_w, s_0, s_1 = (sx * sx_w + sy * sy_w) / s, sx * sx_0 / s, sy * sy_1 / s
+    if s < 1.0:   # k = μ fz (3 − 3s + s²)
+        k = mu * fz * (3.0 - 3.0 * s + s * s)
+        dk_ds = mu * fz * (2.0 * s - 3.0)
+        k_w = dmu * fz * (3.0 - 3.0 * s + s * s) + dk_ds * s_w
+    else:         # k = μ fz / s
+        k = mu * fz / s
+        dk_ds = -k / s
+        k_w = dmu * fz / s + dk_ds * s_w
+    k_0, k_1 = dk_ds * s_0, dk_ds * s_1
+    fx, fy = k * sx, k * sy
+    fx_w, fx_0, fx_1 = k_w * sx + k * sx_w, k_0 * sx + k * sx_0, k_1 * sx
+    fy_w, fy_0, fy_1 = k_w * sy + k * sy_w, k_0 * sy, k_1 * sy + k * sy_1
+    lw, l0, bw, b1 = _brush_rates_partials(p, x0, x1, fz, vx, vy, omega, radius, mu, dmu)
+    w = _low_speed_fade(abs(vx), p[BrushP.damping_speed])
+    if w > 0.0 and damping > 0.0:
+        c = w * damping * fz
+        if p[BrushP.damper_on_sliding] > 0.0:   # F += c·(σ_x ṙ_x, −σ_y ṙ_y)
+            dl, db = _brush_rates(p, x0, x1, fz, vx, vy, omega, radius)
+            fx += c * sigma_x * dl
+            fy -= c * sigma_y * db
+            fx_w, fx_0 = fx_w + c * sigma_x * lw, fx_0 + c * sigma_x * l0
+            fy_w, fy_1 = fy_w - c * sigma_y * bw, fy_1 - c * sigma_y * b1
+        else:                                   # F += c·(v_sx − |vx|λ', −(vy − |vx|β'))
+            avx = abs(vx)
+            fx += c * (vsx - avx * x0)
+            fy -= c * (vy - avx * x1)
+            fx_w, fx_0, fy_1 = fx_w + c * radius, fx_0 - c * avx, fy_1 + c * avx
+    f_max = mu_scale * p[BrushP.mu_static] * fz
+    f = hypot(fx, fy)
+    if f > f_max:   # friction circle (_limit), f_max independent of y
+        fx_w, fx_0, fx_1 = (_limit_partial(fx, fy, f, f_max, fx_w, fy_w, 0.0),
+                            _limit_partial(fx, fy, f, f_max, fx_0, fy_0, 0.0),
+                            _limit_partial(fx, fy, f, f_max, fx_1, fy_1, 0.0))
+    return fx_w, fx_0, fx_1, lw, l0, 0.0, bw, 0.0, b1
+
+
 @register("tyre", "brush")
 class BrushTyre(_TyreBase):
     """Brush tyre (parabolic pressure) with first-order elastic-string transient slip.
@@ -268,7 +395,7 @@ class BrushTyre(_TyreBase):
     n_states = 2
     PARAMETERS = _BRUSH
     LAYOUT = BrushP
-    KERNELS = {"evaluate": _brush_evaluate, "rates": _brush_rates}
+    KERNELS = {"evaluate": _brush_evaluate, "rates": _brush_rates, "jacobian": _brush_jacobian}
 
     def friction_bound(self, fz, vx, vy, omega, radius) -> float:
         """mu_scale·μ_s·fz, N (static friction: the tread cannot transmit more)."""
@@ -341,6 +468,55 @@ def _lugre_evaluate(p, x0, x1, fz, vx, vy, omega, radius):
     return fx, fy, mz, slip_ratio(vx, omega, radius, v_min), alpha
 
 
+@kernel
+def _lugre_rates_partials(p, zx, zy, vrx, vry, wr, mu_scale, radius):
+    """(∂ż_x/∂ω, ∂ż_x/∂z_x, ∂ż_y/∂ω, ∂ż_y/∂z_y) of :func:`_lugre_bristle_rates` at v_r = (ωR − vx, −vy),
+    ωR = wr (∂ż_x/∂z_y = ∂ż_y/∂z_x = 0), m/rad and 1/s:
+        ∂ż_i/∂ω = R·[i = x] − (σ0_i ∂a/∂ω + κ_L R sign(ωR))·z_i,   ∂ż_i/∂z_i = −(σ0_i a + κ_L |ωR|)
+    with a = |v_r|/g(|v_r|), ∂a/∂|v_r| = (1 + α (g − mu_scale μ_c)(|v_r|/v_s)^α / g)/g (finite at
+    |v_r| = 0), ∂|v_r|/∂ω of :func:`_speed_slope` and sign(+0) = +1 (the side towards +ω)."""
+    sigma0_x, sigma0_y, kappa_l = p[LuGreP.sigma0_x], p[LuGreP.sigma0_y], p[LuGreP.kappa_l]
+    expo = p[LuGreP.stribeck_exponent]
+    vr = hypot(vrx, vry)
+    g = _lugre_g(p, vr, mu_scale)
+    a = vr / g
+    a_w = (1.0 + expo * (g - mu_scale * p[LuGreP.mu_coulomb]) * (vr / p[LuGreP.stribeck_velocity]) ** expo / g) / g \
+        * _speed_slope(vrx, vr, radius)
+    k, k_w = kappa_l * abs(wr), kappa_l * math.copysign(radius, wr)
+    return (radius - (sigma0_x * a_w + k_w) * zx, -(sigma0_x * a + k),
+            -(sigma0_y * a_w + k_w) * zy, -(sigma0_y * a + k))
+
+
+@kernel
+def _lugre_jacobian(p, x0, x1, fz, vx, vy, omega, radius):
+    """Partials over y = (ω, z_x, z_y) of :func:`_lugre_evaluate`'s fx (N·s/rad, N/m, N/m) and of
+    :func:`_lugre_rates` (:func:`_lugre_rates_partials`), through the bristle damping (its weight
+    depends on vx only) and the limit to (mu_scale·μ_s + σ2|v_r|)·fz, row by row:
+    (∂fx/∂ω, ∂fx/∂z_x, 0, ∂ż_x/∂ω, ∂ż_x/∂z_x, 0, ∂ż_y/∂ω, 0, ∂ż_y/∂z_y); fy: ∂fy/∂z_x = 0."""
+    sigma0_x, sigma0_y, sigma1, sigma2 = p[LuGreP.sigma0_x], p[LuGreP.sigma0_y], p[LuGreP.sigma1], p[LuGreP.sigma2]
+    mu_scale = surface_scale(p[LuGreP.mu_scale], p[LuGreP.wet_tyre_pressure], p[LuGreP.wet_reference_mu], vx)
+    fz = max(fz, 0.0)
+    wr = omega * radius
+    vrx, vry = wr - vx, -vy
+    rx_w, rx_0, ry_w, ry_1 = _lugre_rates_partials(p, x0, x1, vrx, vry, wr, mu_scale, radius)
+    fx, fy = sigma0_x * x0 + sigma2 * vrx, sigma0_y * x1 + sigma2 * vry     # per unit load
+    fx_w, fx_0, fy_w, fy_1 = sigma2 * radius, sigma0_x, 0.0, sigma0_y
+    s1 = sigma1 * _low_speed_fade(abs(vx), p[LuGreP.damping_speed])
+    if s1 > 0.0:
+        dzx, dzy = _lugre_bristle_rates(p, x0, x1, vrx, vry, wr, mu_scale)
+        fx, fy = fx + s1 * dzx, fy + s1 * dzy
+        fx_w, fx_0, fy_w, fy_1 = fx_w + s1 * rx_w, fx_0 + s1 * rx_0, fy_w + s1 * ry_w, fy_1 + s1 * ry_1
+    fx, fy, fx_w, fx_0, fy_w, fy_1 = fx * fz, fy * fz, fx_w * fz, fx_0 * fz, fy_w * fz, fy_1 * fz
+    vr = hypot(vrx, vy)
+    bound = (mu_scale * p[LuGreP.mu_static] + sigma2 * vr) * fz
+    f = hypot(fx, fy)
+    if f > bound:   # friction circle (_limit); the bound grows with |v_r|
+        return (_limit_partial(fx, fy, f, bound, fx_w, fy_w, sigma2 * fz * _speed_slope(vrx, vr, radius)),
+                _limit_partial(fx, fy, f, bound, fx_0, 0.0, 0.0), _limit_partial(fx, fy, f, bound, 0.0, fy_1, 0.0),
+                rx_w, rx_0, 0.0, ry_w, 0.0, ry_1)
+    return fx_w, fx_0, 0.0, rx_w, rx_0, 0.0, ry_w, 0.0, ry_1
+
+
 class _LuGreBase(_TyreBase):
     """LuGre tyre friction (Canudas de Wit et al.), two bristle states z = (z_x, z_y) in m.
 
@@ -361,7 +537,7 @@ class _LuGreBase(_TyreBase):
 
     n_states = 2
     LAYOUT = LuGreP
-    KERNELS = {"evaluate": _lugre_evaluate, "rates": _lugre_rates}
+    KERNELS = {"evaluate": _lugre_evaluate, "rates": _lugre_rates, "jacobian": _lugre_jacobian}
 
     def _kappa_l(self) -> float:
         raise NotImplementedError
@@ -432,6 +608,23 @@ PacejkaP = layout("PacejkaP", _PACEJKA, "b_x", "c_x", "d_x", "e_x", "b_y", "c_y"
 
 
 @kernel
+def magic_formula_slope(x: float, b: float, c: float, d: float, e: float) -> float:
+    """dy/dx of :func:`magic_formula`: D cos(C atan φ)·C/(1 + φ²)·(B − E(B − B/(1 + (Bx)²))), φ = Bx − E(Bx − atan Bx)."""
+    bx = b * x
+    phi = bx - e * (bx - math.atan(bx))
+    return d * math.cos(c * math.atan(phi)) * c / (1.0 + phi * phi) * (b - e * (b - b / (1.0 + bx * bx)))
+
+
+@kernel
+def _pacejka_wet_ratio(p, vx):
+    """r = surface_scale/mu_scale: on a wet runway D ∝ surface scale, B = K/(C D) ∝ 1/scale (r = 1 exactly when dry), -."""
+    if p[PacejkaP.wet_tyre_pressure] > 0.0:
+        return surface_scale(p[PacejkaP.mu_scale], p[PacejkaP.wet_tyre_pressure], p[PacejkaP.wet_reference_mu], vx) \
+            / p[PacejkaP.mu_scale]
+    return 1.0
+
+
+@kernel
 def _pacejka_evaluate(p, x0, x1, fz, vx, vy, omega, radius):
     """(fx, fy, mz, slip, slip angle) of the Magic Formula tyre (static: the state is unused)."""
     b_xa, c_xa, b_yk, c_yk = p[PacejkaP.combined_b_x], p[PacejkaP.combined_c_x], p[PacejkaP.combined_b_y], \
@@ -442,14 +635,24 @@ def _pacejka_evaluate(p, x0, x1, fz, vx, vy, omega, radius):
     alpha = slip_angle(vx, vy, v_min)
     gx = math.cos(c_xa * math.atan(b_xa * alpha))
     gy = math.cos(c_yk * math.atan(b_yk * lam))
-    r = 1.0   # wet runway: D ∝ surface scale, B = K/(C D) ∝ 1/scale (r = 1 exactly when dry)
-    if p[PacejkaP.wet_tyre_pressure] > 0.0:
-        r = surface_scale(p[PacejkaP.mu_scale], p[PacejkaP.wet_tyre_pressure], p[PacejkaP.wet_reference_mu], vx) \
-            / p[PacejkaP.mu_scale]
+    r = _pacejka_wet_ratio(p, vx)
     fx = gx * fz * magic_formula(lam, p[PacejkaP.b_x] / r, p[PacejkaP.c_x], p[PacejkaP.d_x] * r, p[PacejkaP.e_x])
     fy = -gy * fz * magic_formula(alpha, p[PacejkaP.b_y] / r, p[PacejkaP.c_y], p[PacejkaP.d_y] * r, p[PacejkaP.e_y])
     mz = -_trail(alpha, trail0, decay) * fy
     return fx, fy, mz, lam, alpha
+
+
+@kernel
+def _pacejka_jacobian(p, x0, x1, fz, vx, vy, omega, radius):
+    """(∂fx/∂ω, 0, ...) of :func:`_pacejka_evaluate` (no states): ∂fx/∂ω = G_xα·fz·MF'(λ)·R/max(|vx|, v_min),
+    N·s/rad (G_xα depends on α, not on ω)."""
+    v_min = p[PacejkaP.v_min]
+    alpha = slip_angle(vx, vy, v_min)
+    gx = math.cos(p[PacejkaP.combined_c_x] * math.atan(p[PacejkaP.combined_b_x] * alpha))
+    r = _pacejka_wet_ratio(p, vx)
+    slope = magic_formula_slope(slip_ratio(vx, omega, radius, v_min), p[PacejkaP.b_x] / r, p[PacejkaP.c_x],
+                                p[PacejkaP.d_x] * r, p[PacejkaP.e_x])
+    return gx * max(fz, 0.0) * slope * radius / max(abs(vx), v_min), 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
 
 
 @register("tyre", "pacejka")
@@ -470,7 +673,7 @@ class PacejkaTyre(_TyreBase):
     n_states = 0
     PARAMETERS = _PACEJKA
     LAYOUT = PacejkaP
-    KERNELS = {"evaluate": _pacejka_evaluate, "rates": _static_rates}
+    KERNELS = {"evaluate": _pacejka_evaluate, "rates": _static_rates, "jacobian": _pacejka_jacobian}
 
     def coefficients_x(self) -> tuple[float, float, float, float]:
         """(B_x, C_x, D_x, E_x) of the pure longitudinal curve, per unit load."""
@@ -520,6 +723,18 @@ def _coulomb_evaluate(p, x0, x1, fz, vx, vy, omega, radius):
     return fx, fy, 0.0, slip_ratio(vx, omega, radius, v_min), alpha
 
 
+@kernel
+def _coulomb_jacobian(p, x0, x1, fz, vx, vy, omega, radius):
+    """(∂fx/∂ω, 0, ...) of :func:`_coulomb_evaluate` (no states): μ·fz·R/v_ε inside the regularisation
+    −1 ≤ v_sx/v_ε < 1 (at its ends the side towards +ω), else 0, N·s/rad."""
+    x = (omega * radius - vx) / p[CoulombP.slip_velocity]
+    if x < -1.0 or x >= 1.0:
+        return 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
+    mu = surface_scale(p[CoulombP.mu_scale], p[CoulombP.wet_tyre_pressure], p[CoulombP.wet_reference_mu], vx) \
+        * p[CoulombP.mu_static]
+    return mu * max(fz, 0.0) * radius / p[CoulombP.slip_velocity], 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
+
+
 @register("tyre", "coulomb")
 class CoulombTyre(_TyreBase):
     """Regularised Coulomb tyre that mimics JSBSim's own BOGEY friction law (FGLGear, 1.3.3).
@@ -547,7 +762,7 @@ class CoulombTyre(_TyreBase):
     n_states = 0
     PARAMETERS = _COULOMB
     LAYOUT = CoulombP
-    KERNELS = {"evaluate": _coulomb_evaluate, "rates": _static_rates}
+    KERNELS = {"evaluate": _coulomb_evaluate, "rates": _static_rates, "jacobian": _coulomb_jacobian}
 
     def coefficients_y(self) -> tuple[float, float, float, float]:
         """(B /deg, C, D, E) of the JSBSim side-force formula, per unit load."""

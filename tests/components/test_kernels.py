@@ -246,3 +246,36 @@ def test_cache_fingerprint_names_the_kernel_layouts():
     assert module("a", "b") == module("a", "b")
     assert module("a", "b") != module("b", "a")
     assert module("a", "b") != module("a", "c")
+
+
+def _without_jacobian(variant):
+    """The variant's tyre as a model whose KERNELS lack "jacobian": the station's forward-difference fallback."""
+    from gear_plugin.components import load_variant
+
+    cls = type(build("tyre", variant))
+    sub = type(f"NoJacobian{cls.__name__}", (cls,), {"KERNELS": {k: f for k, f in cls.KERNELS.items() if k != "jacobian"}})
+    return sub(load_variant("tyre", variant).values())
+
+
+@pytest.mark.parametrize("tyre", ["brush_wet", "lugre_wet"])
+def test_analytic_jacobian_station_equals_the_forward_difference_fallback(tyre):
+    """Wet braking rig run, 30 m/s to rest, antiskid acting: the compiled station with the tyre's analytic
+    Jacobian against the same station with the forward-difference fallback (compiled, and interpreted
+    to 1e-12: the fallback is one algorithm). ω and fx agree to 5e-5 of their largest value: the
+    forward difference's Jacobian is off by ≈ 1e-6 relative (step 1e-6 relative; measured differences
+    of the runs ≤ 5e-6), while a 1 % error in one coupling entry of J moves them by ≥ 1e-3."""
+    def run(t, compiled):
+        st = WheelStation(t, build("wheel", "a320_main"), build("brake", "carbon"), build("actuator", "eha"),
+                          build("antiskid", "modulating"), compiled=compiled)
+        assert st.compiled is compiled
+        return run_rig(st, 18_375.0, 30.0, st.actuator.max_current_a, 1 / 120, 1, t_max_s=3.0)
+
+    analytic, fd, fd_interpreted = run(build("tyre", tyre), True), run(_without_jacobian(tyre), True), \
+        run(_without_jacobian(tyre), False)
+    for name in ("omega", "fx", "slip"):
+        a, b = np.asarray(analytic.series[name]), np.asarray(fd.series[name])
+        assert a.shape == b.shape
+        assert np.max(np.abs(a - b)) <= 5e-5 * np.max(np.abs(b)), name
+        _close(fd.series[name], fd_interpreted.series[name])
+    assert not np.array_equal(analytic.series["fx"], fd.series["fx"])   # two different Jacobians ran
+    assert np.min(analytic.current) < 0.99 * build("actuator", "eha").max_current_a

@@ -258,10 +258,12 @@ def test_standstill_and_zero_load_are_finite():
     for variant in TYRE_VARIANTS:
         tyre = build("tyre", variant)
         x = tyre.initial_state()
-        for args in ((FZ, 0.0, 0.0, 0.0), (0.0, 0.0, 0.0, 50.0), (FZ, 0.0, 0.0, 200.0), (FZ, 0.0, 3.0, 0.0)):
+        for args in ((FZ, 0.0, 0.0, 0.0), (0.0, 0.0, 0.0, 50.0), (FZ, 0.0, 0.0, 200.0), (FZ, 0.0, 3.0, 0.0),
+                     (2.4e-156, 0.0, 0.0, 1.0)):   # a load whose force cubed underflows
             out = tyre.evaluate(x, *args, R)
             assert all(math.isfinite(v) for v in out)
             assert all(math.isfinite(v) for v in tyre.derivative(x, *args, R))
+            assert all(math.isfinite(v) for v in tyre.jacobian(x, *args, R))
         assert tyre.evaluate(x, FZ, 0.0, 0.0, 0.0, R)[:3] == pytest.approx((0.0, 0.0, 0.0))
 
 
@@ -274,6 +276,98 @@ def test_signs_braking_and_side_slip():
         assert fx < 0 and slip == pytest.approx(-0.1)
         fx, fy, mz, _, alpha = tyre.evaluate(settle(tyre, FZ, vx, 1.0, vx / R), FZ, vx, 1.0, vx / R, R)
         assert fy < 0 and alpha > 0 and mz > 0  # force opposes the side slip, moment aligns
+
+
+# --- analytic Jacobians (KERNELS["jacobian"]) against central differences ---------------------------
+
+def _modified(variant: str, **changes: float):
+    """The variant's model with some parameters changed (branches the shipped variants do not take)."""
+    values = load_variant("tyre", variant).values()
+    values.update(changes)
+    return model_class("tyre", load_variant("tyre", variant).model)(values)
+
+
+JACOBIAN_TYRES = {v: (lambda v=v: build("tyre", v)) for v in TYRE_VARIANTS + ["brush_nose_dry"]}
+JACOBIAN_TYRES["brush_damper_on_sliding"] = lambda: _modified("brush_wet", damper_on_sliding=1.0)
+JACOBIAN_TYRES["lugre_viscous_exponent"] = lambda: _modified("lugre_wet", sigma2=0.0018, stribeck_exponent=0.7)
+
+
+def _g(tyre, y, fz, vx, vy):
+    """(fx, state rates) at y = (ω, x0, x1) through the model's methods."""
+    n = tyre.n_states
+    state = list(y[1:1 + n])
+    rates = list(tyre.derivative(state, fz, vx, vy, y[0], R)) + [0.0] * (2 - n)
+    return np.array([tyre.evaluate(state, fz, vx, vy, y[0], R)[0], *rates])
+
+
+def central_jacobian(tyre, y, fz, vx, vy, state_scale):
+    """∂(fx, rates)/∂(ω, x0, x1) by central differences, Richardson-extrapolated (truncation O(h⁴)),
+    steps h = 10⁻⁵·max(|ω|, 1 rad/s) and 10⁻⁵·state_scale; and the bound of their rounding error,
+    10·ε·|G_i(y)|/h_j (ε the float64 epsilon; the extrapolation's weights sum to 3)."""
+    jac, noise = np.zeros((3, 3)), np.zeros((3, 3))
+    g = np.abs(_g(tyre, y, fz, vx, vy))
+    for j in range(1 + tyre.n_states):
+        step = 1e-5 * (max(abs(y[0]), 1.0) if j == 0 else state_scale)
+        e = np.zeros(3)
+        e[j] = step
+
+        def diff(k):
+            return (_g(tyre, y + e / k, fz, vx, vy) - _g(tyre, y - e / k, fz, vx, vy)) * k / (2 * step)
+
+        jac[:, j] = (4.0 * diff(2) - diff(1)) / 3.0
+        noise[:, j] = 10.0 * np.finfo(float).eps * g / step
+    return jac, noise
+
+
+def _case(rng, case, tyre):
+    """(ω, x0, x1, fz, vx, vy) of one random operating point of the named case; states in the model's units
+    (brush: transient slips, LuGre: bristle deflections up to 5× the sliding steady state g/σ0 ≈ 0.01 m)."""
+    lugre = tyre.model.startswith("lugre")
+    z = 0.01 if lugre else 0.3
+    vx = rng.uniform(0.05, 0.9) if case in ("low_speed", "saturated") else rng.uniform(3.0, 90.0)
+    slip = {"braking": rng.uniform(-1.0, -0.005), "cornering": rng.uniform(-0.01, 0.01)}.get(case, rng.uniform(-1.0, 0.3))
+    vy = 0.0 if case == "braking" else rng.uniform(-5.0, 5.0)
+    x0, x1 = rng.uniform(-z, z / 3), rng.uniform(-z / 3, z / 3)
+    if case == "braking":
+        x1 = 0.0
+    if case == "saturated":   # deflections beyond what friction holds: the friction circle limits
+        x0, x1 = rng.choice([-1.0, 1.0]) * rng.uniform(1.2 * z, 3 * z), rng.uniform(-z, z)
+    return vx * (1.0 + slip) / R, x0, x1, rng.uniform(2e3, 3.5e5), vx, vy
+
+
+CASES = ("braking", "cornering", "combined", "low_speed", "saturated")
+
+
+@pytest.mark.parametrize("case", CASES)
+@pytest.mark.parametrize("name", sorted(JACOBIAN_TYRES))
+def test_analytic_jacobian_equals_central_differences(name, case):
+    """tyre.jacobian (the kernel the compiled station binds) against central differences of evaluate and
+    derivative at 40 random points of each case (dry and wet variants), row-relative 1e-5: |ΔJ_ij| ≤
+    1e-5·max_j |J_ij| + the differences' rounding bound (which matters only for a row that is 0, e.g. fx
+    held at the friction limit against the bristle deflection). The points are continuous random draws, so none lies within the differences' step
+    of a kink (the friction circle, the sliding limits, the full-sliding boundary s = 1, |ωR| = 0)."""
+    tyre = JACOBIAN_TYRES[name]()
+    rng = np.random.default_rng([sorted(JACOBIAN_TYRES).index(name), CASES.index(case)])
+    saturated = 0
+    for _ in range(40):
+        w, x0, x1, fz, vx, vy = _case(rng, case, tyre)
+        y = np.array([w, x0, x1])
+        state = list(y[1:1 + tyre.n_states])
+        jac = np.array(tyre.jacobian(state, fz, vx, vy, w, R)).reshape(3, 3)
+        ref, noise = central_jacobian(tyre, y, fz, vx, vy, 0.01 if tyre.model.startswith("lugre") else 0.1)
+        scale = np.abs(ref).max(axis=1, keepdims=True)
+        assert np.all(np.abs(jac - ref) <= 1e-5 * scale + noise), (y, fz, vx, vy, jac, ref)
+        fx, fy = tyre.evaluate(state, fz, vx, vy, w, R)[:2]
+        saturated += math.hypot(fx, fy) >= tyre.friction_bound(fz, vx, vy, w, R) * (1 - 1e-12)
+    if case == "saturated" and tyre.n_states == 2:
+        assert saturated >= 10          # the limiter's branch was differentiated, not only the free one
+
+
+def test_jacobian_of_a_model_without_the_kernel_is_none():
+    """A model whose KERNELS lack "jacobian" says so (the station then uses forward differences)."""
+    cls = type(build("tyre", "lugre_dry"))
+    sub = type("NoJacobian", (cls,), {"KERNELS": {k: f for k, f in cls.KERNELS.items() if k != "jacobian"}})
+    assert sub(load_variant("tyre", "lugre_dry").values()).jacobian([0.0, 0.0], FZ, 30.0, 0.0, 50.0, R) is None
 
 
 # --- property-based: bounds, no NaN, no runaway -------------------------------------------------------

@@ -1,8 +1,8 @@
 """Template of the wheel-station algorithm, written once: filled and run interpreted or compiled.
 
 Not a module: ``_station_code`` fills the placeholder line below (gear_plugin.jit.codegen) with
-imports binding the seven *kernel slots* (``tyre_evaluate``, ``tyre_rates``, ``actuator_step``,
-``brake_capacity``, ``brake_absorb``, ``brake_temperature``, ``antiskid_current``):
+imports binding the eight *kernel slots* (``tyre_evaluate``, ``tyre_rates``, ``tyre_jacobian``,
+``actuator_step``, ``brake_capacity``, ``brake_absorb``, ``brake_temperature``, ``antiskid_current``):
 
 * interpreted: to ``_station_interpreted``, which calls the component objects' public methods, so
   any model works (a user plug-in, an FMU): ``tp``, ``ap``, ``bp``, ``kp`` are then the tyre,
@@ -15,10 +15,11 @@ Keep every function here numba-compilable: floats, ints, tuples and arrays, no o
 through the slots, no allocation in the step.
 
 The algorithm (see ``WheelStation`` in wheel.py for the physics and docs/tyres_wheel.md §3), per sub-step h:
-antiskid -> actuator -> brake capacity; linearly implicit Euler on y = [ω, tyre states] with a
-forward-difference Jacobian, stick/slip friction torque and step halving (error-controlled, and on a lost
-positive compliance b_ω ≤ 0); brake heat
-and energy accumulators per accepted piece; the records after the last sub-step.
+antiskid -> actuator -> brake capacity; linearly implicit Euler on y = [ω, tyre states] with the
+tyre's analytic Jacobian (``tyre_jacobian``; forward differences for a tyre without one, which the slot
+says by returning ``NO_JACOBIAN``), stick/slip friction torque and step halving (error-controlled, and on a
+lost positive compliance b_ω ≤ 0); brake heat and energy accumulators per accepted piece; the records
+after the last sub-step.
 """
 import math
 
@@ -40,34 +41,53 @@ def tyre_g(tp, n_states, omega, x0, x1, fz, vx, vy, radius, inertia):
     return -fx * radius / inertia, d0, d1, fx, fy, mz, slip, alpha
 
 
+def fd_column(tp, n_states, y0, y1, y2, e0, e1, e2, g0, g1, g2, fz, vx, vy, radius, inertia):
+    """(G(y + e) − G(y))/|e| with G(y) = g, the step e = (e0, e1, e2) along one axis of y."""
+    d = e0 + e1 + e2
+    q0, q1, q2 = tyre_g(tp, n_states, y0 + e0, y1 + e1, y2 + e2, fz, vx, vy, radius, inertia)[:3]
+    return (q0 - g0) / d, (q1 - g1) / d, (q2 - g2) / d
+
+
+def fd_jacobian(tp, n_states, y0, y1, y2, g0, g1, g2, fz, vx, vy, radius, inertia):
+    """J = ∂G/∂y by forward differences, steps 10⁻⁶(1 + |ω|) rad/s and 10⁻⁷ + 10⁻⁶|x_i| (n_states + 1
+    evaluations of G); the columns of absent states are 0. Row-major (J00, J01, J02, J10, ..., J22)."""
+    j00, j10, j20 = fd_column(tp, n_states, y0, y1, y2, 1e-6 * (1.0 + abs(y0)), 0.0, 0.0, g0, g1, g2,
+                              fz, vx, vy, radius, inertia)
+    j01 = j11 = j21 = j02 = j12 = j22 = 0.0
+    if n_states > 0:
+        j01, j11, j21 = fd_column(tp, n_states, y0, y1, y2, 0.0, 1e-7 + 1e-6 * abs(y1), 0.0, g0, g1, g2,
+                                  fz, vx, vy, radius, inertia)
+    if n_states > 1:
+        j02, j12, j22 = fd_column(tp, n_states, y0, y1, y2, 0.0, 0.0, 1e-7 + 1e-6 * abs(y2), g0, g1, g2,
+                                  fz, vx, vy, radius, inertia)
+    return j00, j01, j02, j10, j11, j12, j20, j21, j22
+
+
+def jacobian(tp, n_states, y0, y1, y2, g0, g1, g2, fz, vx, vy, radius, inertia):
+    """J = ∂G/∂y of G = [−fx·R/I, tyre state rates] at y = (ω, x0, x1) with G(y) = g, row-major:
+    from the tyre's partials (∂fx/∂y_j, ∂r0/∂y_j, ∂r1/∂y_j) as J0j = −(R/I)·∂fx/∂y_j, or by forward
+    differences (fd_jacobian) where the slot returns NO_JACOBIAN (NaN)."""
+    j = tyre_jacobian(tp, y1, y2, fz, vx, vy, y0, radius)
+    if math.isnan(j[0]):
+        return fd_jacobian(tp, n_states, y0, y1, y2, g0, g1, g2, fz, vx, vy, radius, inertia)
+    k = -radius / inertia
+    return k * j[0], k * j[1], k * j[2], j[3], j[4], j[5], j[6], j[7], j[8]
+
+
 def implicit_step(tp, n_states, y0, y1, y2, g0, g1, g2, fz, vx, vy, h, t_cap, radius, inertia):
     """One linearly implicit Euler step with stick/slip friction from y = (ω, x0, x1) with G(y) = g.
 
-    (I − hJ)·Δy = h·(G(y) + e_ω·τ/I), J by forward differences, positive diagonal entries of J
+    (I − hJ)·Δy = h·(G(y) + e_ω·τ/I), J = ∂G/∂y (jacobian), positive diagonal entries of J
     clipped to 0; Δy = a + b·τ; stick if the τ giving ω⁺ = 0 has |τ| ≤ t_cap, else τ = −t_cap·sign(ω + a_ω).
     Returns (ω⁺, x0⁺, x1⁺, τ, predicted dω/dt at y⁺ (linear), stick, b_ω).
     """
     n = n_states + 1
-    # columns of M = I − hJ (m_ij, row i, column j)
-    m00 = m01 = m02 = m10 = m11 = m12 = m20 = m21 = m22 = 0.0
-    for j in range(n):
-        if j == 0:
-            d = 1e-6 * (1.0 + abs(y0))
-            q0, q1, q2 = tyre_g(tp, n_states, y0 + d, y1, y2, fz, vx, vy, radius, inertia)[:3]
-        elif j == 1:
-            d = 1e-7 + 1e-6 * abs(y1)
-            q0, q1, q2 = tyre_g(tp, n_states, y0, y1 + d, y2, fz, vx, vy, radius, inertia)[:3]
-        else:
-            d = 1e-7 + 1e-6 * abs(y2)
-            q0, q1, q2 = tyre_g(tp, n_states, y0, y1, y2 + d, fz, vx, vy, radius, inertia)[:3]
-        k = h / d
-        c0, c1, c2 = -k * (q0 - g0), -k * (q1 - g1), -k * (q2 - g2)
-        if j == 0:
-            m00, m10, m20 = 1.0 + max(c0, 0.0), c1, c2
-        elif j == 1:
-            m01, m11, m21 = c0, 1.0 + max(c1, 0.0), c2
-        else:
-            m02, m12, m22 = c0, c1, 1.0 + max(c2, 0.0)
+    j00, j01, j02, j10, j11, j12, j20, j21, j22 = jacobian(tp, n_states, y0, y1, y2, g0, g1, g2,
+                                                           fz, vx, vy, radius, inertia)
+    # M = I − hJ (m_ij, row i, column j); only the n×n block is read below
+    m00, m01, m02 = 1.0 + max(-h * j00, 0.0), -h * j01, -h * j02
+    m10, m11, m12 = -h * j10, 1.0 + max(-h * j11, 0.0), -h * j12
+    m20, m21, m22 = -h * j20, -h * j21, 1.0 + max(-h * j22, 0.0)
     # inverse by cofactors (1×1, 2×2, 3×3); only its rows times g and its first column are needed
     if n == 1:
         i00 = 1.0 / m00
