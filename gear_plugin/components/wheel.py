@@ -350,15 +350,16 @@ class WheelBank:
                 gather: Sequence[tuple[int, int]] = (), ctx_records: Sequence[int] = ()) -> Callable:
         """One step of the bank between two caller kernels, as one compiled call when it can be.
 
-        Returns ``run(ctx, tab, dt, n_sub, dst, src=None) -> int``: ctx[c] = src[s] for each (s, c)
-        of ``gather`` (the caller's per-step inputs, e.g. its state row), ``before(ctx, tab, inputs)``
+        Returns ``run(ctx, tab, dt, n_sub, dst, src) -> int``: ctx[c] = src[s] for each (s, c) of
+        ``gather`` (``src`` the caller's per-step inputs, e.g. its state row; may be left out when
+        ``gather`` is empty), ``before(ctx, tab, inputs)``
         (fills the inputs), the step, the records ``names`` into ``dst`` (as :meth:`recorder`), then
         ``after(ctx, tab, inputs, out)``, whose result it returns (the caller's convention; a failed
         station raises as in :meth:`step_inputs`), and last ctx[``ctx_records``] into ``dst`` after the
         wheel records. ``before`` and ``after`` are module-level kernels (:func:`gear_plugin.jit.kernel`)
         over float arrays ``ctx``, ``tab`` of the caller's layout. With every station compiled it is
         one generated numba function (jit.codegen.program_module); otherwise the same sequence in Python.
-        ``dt`` and ``n_sub`` are checked once per ``dt`` value (a run keeps its step).
+        ``dt`` and ``n_sub`` are checked when they differ from the last call's (a run keeps its step).
         """
         inp, out = self.inputs, self.out
         gather = tuple((int(s), int(c)) for s, c in gather)
