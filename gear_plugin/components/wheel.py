@@ -365,7 +365,8 @@ class WheelBank:
         gather = tuple((int(s), int(c)) for s, c in gather)
         ctx_records = tuple(int(c) for c in ctx_records)
         at = len(names) * len(self.stations)
-        src_at, ctx_at = (np.array(v, dtype=np.int64) for v in (zip(*gather) if gather else ((), ())))
+        src_at = np.array([s for s, _ in gather], dtype=np.int64)
+        ctx_at = np.array([c for _, c in gather], dtype=np.int64)
         rec_from = np.array(ctx_records, dtype=np.int64)
         no_src = np.zeros(0)
         checked = [math.nan, -1]   # the (dt, n_sub) last checked: the step's own test is two comparisons

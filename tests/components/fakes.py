@@ -1,7 +1,10 @@
-"""Small stand-ins for brake, actuator and antiskid with the agreed interfaces (test-only)."""
+"""Small stand-ins for brake, actuator and antiskid with the agreed interfaces, and a built-in tyre
+without its analytic Jacobian (test-only)."""
 from __future__ import annotations
 
 import math
+
+from gear_plugin.components import build, load_variant
 
 
 class FakeActuator:
@@ -55,3 +58,10 @@ class FakeAntiskid:
         e = (wheel_speed_mps - reference_speed_mps) / reference_speed_mps - self.target
         self.ui = min(max(self.ui + self.ki * e * dt, 0.0), 1.0)
         return demand_current_a * min(max(self.ui + self.kp * e, 0.0), 1.0)
+
+
+def tyre_without_jacobian(variant: str):
+    """The variant's tyre as a model whose KERNELS lack "jacobian" (the station's forward-difference fallback)."""
+    cls = type(build("tyre", variant))
+    sub = type(f"NoJacobian{cls.__name__}", (cls,), {"KERNELS": {k: f for k, f in cls.KERNELS.items() if k != "jacobian"}})
+    return sub(load_variant("tyre", variant).values())

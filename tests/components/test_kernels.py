@@ -12,7 +12,7 @@ from gear_plugin.components.params import Param, Parameters
 from gear_plugin.components.rig import run_rig
 from gear_plugin.components.wheel import WheelBank, WheelStation
 from gear_plugin.jit import jit_enabled
-from .fakes import FakeActuator
+from .fakes import FakeActuator, tyre_without_jacobian
 
 pytestmark = pytest.mark.skipif(not jit_enabled(), reason="numba not available or disabled")
 
@@ -248,15 +248,6 @@ def test_cache_fingerprint_names_the_kernel_layouts():
     assert module("a", "b") != module("a", "c")
 
 
-def _without_jacobian(variant):
-    """The variant's tyre as a model whose KERNELS lack "jacobian": the station's forward-difference fallback."""
-    from gear_plugin.components import load_variant
-
-    cls = type(build("tyre", variant))
-    sub = type(f"NoJacobian{cls.__name__}", (cls,), {"KERNELS": {k: f for k, f in cls.KERNELS.items() if k != "jacobian"}})
-    return sub(load_variant("tyre", variant).values())
-
-
 @pytest.mark.parametrize("tyre", ["brush_wet", "lugre_wet"])
 def test_analytic_jacobian_station_equals_the_forward_difference_fallback(tyre):
     """Wet braking rig run, 30 m/s to rest, antiskid acting: the compiled station with the tyre's analytic
@@ -270,8 +261,8 @@ def test_analytic_jacobian_station_equals_the_forward_difference_fallback(tyre):
         assert st.compiled is compiled
         return run_rig(st, 18_375.0, 30.0, st.actuator.max_current_a, 1 / 120, 1, t_max_s=3.0)
 
-    analytic, fd, fd_interpreted = run(build("tyre", tyre), True), run(_without_jacobian(tyre), True), \
-        run(_without_jacobian(tyre), False)
+    analytic, fd, fd_interpreted = run(build("tyre", tyre), True), run(tyre_without_jacobian(tyre), True), \
+        run(tyre_without_jacobian(tyre), False)
     for name in ("omega", "fx", "slip"):
         a, b = np.asarray(analytic.series[name]), np.asarray(fd.series[name])
         assert a.shape == b.shape

@@ -13,6 +13,8 @@ from gear_plugin.components.base import model_class
 from gear_plugin.components.kinds import Tyre
 from gear_plugin.components.wheel import WheelStation
 
+from .fakes import tyre_without_jacobian
+
 R = 0.56
 PSI = 6894.757293168361   # Pa per psi
 FZ = 180e3
@@ -365,9 +367,7 @@ def test_analytic_jacobian_equals_central_differences(name, case):
 
 def test_jacobian_of_a_model_without_the_kernel_is_none():
     """A model whose KERNELS lack "jacobian" says so (the station then uses forward differences)."""
-    cls = type(build("tyre", "lugre_dry"))
-    sub = type("NoJacobian", (cls,), {"KERNELS": {k: f for k, f in cls.KERNELS.items() if k != "jacobian"}})
-    assert sub(load_variant("tyre", "lugre_dry").values()).jacobian([0.0, 0.0], FZ, 30.0, 0.0, 50.0, R) is None
+    assert tyre_without_jacobian("lugre_dry").jacobian([0.0, 0.0], FZ, 30.0, 0.0, 50.0, R) is None
 
 
 # --- property-based: bounds, no NaN, no runaway -------------------------------------------------------
