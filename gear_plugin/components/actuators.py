@@ -133,17 +133,17 @@ _EMA = Parameters({
     "running_clearance": Param("m", "g, ram travel before stack contact", ge=0),
     "max_force": Param("N", "F_max, clamp force at the ram over-travel stop", gt=0),
 })
-# derived: r ram m per motor rad, k_unit stack per unit, θ at contact and at the stop, RK4 step bound
-EmaP = layout("EmaP", _EMA, "r", "k_unit", "theta_gap", "theta_stop", "h_max")
+# derived: r ram m per motor rad, k_unit stack per unit, θ at contact and at the stop, 1/J, the
+# reflected stack stiffness K = k_unit·r²/η (reflected_stiffness), RK4 step bound
+EmaP = layout("EmaP", _EMA, "r", "k_unit", "theta_gap", "theta_stop", "inv_inertia", "k_reflected", "h_max")
 EmaS = layout("EmaS", "theta", "omega", "force_n")
 
 
 @kernel
 def _ema_rhs(p, current_a, theta, omega):
-    k_t, inv_j, b_v = p[EmaP.torque_constant], 1.0 / p[EmaP.rotor_inertia], p[EmaP.viscous_friction]
-    k_w, i_max, eta = p[EmaP.damping_gain], p[EmaP.max_current_a], p[EmaP.transmission_efficiency]
-    r, k_unit, theta_gap = p[EmaP.r], p[EmaP.k_unit], p[EmaP.theta_gap]
-    t_load = k_unit * r * max(theta - theta_gap, 0.0) * (r / eta)
+    k_t, inv_j, b_v = p[EmaP.torque_constant], p[EmaP.inv_inertia], p[EmaP.viscous_friction]
+    k_w, i_max = p[EmaP.damping_gain], p[EmaP.max_current_a]
+    t_load = p[EmaP.k_reflected] * max(theta - p[EmaP.theta_gap], 0.0)
     return omega, (_drive_torque(k_t, k_w, i_max, current_a, omega) - b_v * omega - t_load) * inv_j
 
 
@@ -207,6 +207,7 @@ class ElectroMechanicalActuator(_KernelActuator):
 
     def derived(self) -> dict[str, float]:
         return {"r": self._r, "k_unit": self._k_unit, "theta_gap": self._theta_gap, "theta_stop": self._theta_stop,
+                "inv_inertia": 1.0 / self.p["rotor_inertia"], "k_reflected": self.reflected_stiffness(),
                 "h_max": self._h_max}
 
     def reflected_stiffness(self) -> float:
@@ -337,19 +338,31 @@ _EHA = Parameters({
     "relief_pressure": Param("Pa", "p_relief, relief-valve pressure", gt=0),
     **_PISTON,
 })
-# derived: q = D/(2π) in m³/rad, RK4 step bound
-EhaP = layout("EhaP", PistonP, _EHA, "q", "h_max")
+# derived: q = D/(2π) in m³/rad, 1/J, q/η_p, 1/C of the three piston ranges (_eha_inverse_compliance),
+# RK4 step bound; the reciprocals keep the divisions out of the RK4 stages
+EhaP = layout("EhaP", PistonP, _EHA, "q", "inv_inertia", "torque_per_pa", "inv_c_free", "inv_c_return",
+              "inv_c_contact", "h_max")
 EhaS = layout("EhaS", "omega", "pressure_pa", "force_n")
 
 
 @kernel
+def _eha_inverse_compliance(p, pres):
+    """1/C(p), Pa/m³, of :func:`_piston_compliance` from the precomputed reciprocals of its three ranges."""
+    f = pres * p[PistonP.piston_area] - p[PistonP.return_spring_preload]
+    if f <= 0.0:
+        return p[EhaP.inv_c_free]
+    if f <= p[PistonP.return_spring_stiffness] * p[PistonP.running_clearance]:
+        return p[EhaP.inv_c_return]
+    return p[EhaP.inv_c_contact]
+
+
+@kernel
 def _eha_rhs(p, current_a, omega, pres):
-    i_max, k_t, inv_j = p[EhaP.max_current_a], p[EhaP.torque_constant], 1.0 / p[EhaP.rotor_inertia]
-    b_v, k_w, eta = p[EhaP.viscous_friction], p[EhaP.damping_gain], p[EhaP.pump_efficiency]
+    i_max, k_t, inv_j = p[EhaP.max_current_a], p[EhaP.torque_constant], p[EhaP.inv_inertia]
+    b_v, k_w = p[EhaP.viscous_friction], p[EhaP.damping_gain]
     c_l, q = p[EhaP.leakage_coefficient], p[EhaP.q]
-    torque_per_pa = q / eta
-    domega = (_drive_torque(k_t, k_w, i_max, current_a, omega) - b_v * omega - pres * torque_per_pa) * inv_j
-    return domega, (q * omega - c_l * pres) / _piston_compliance(p, pres)
+    domega = (_drive_torque(k_t, k_w, i_max, current_a, omega) - b_v * omega - pres * p[EhaP.torque_per_pa]) * inv_j
+    return domega, (q * omega - c_l * pres) * _eha_inverse_compliance(p, pres)
 
 
 @kernel
@@ -406,7 +419,11 @@ class ElectroHydrostaticActuator(_KernelActuator):
     force_n = state_field(EhaS.force_n, doc="clamp force, N")
 
     def derived(self) -> dict[str, float]:
-        return {"q": self._q, "h_max": self._h_max}
+        p, piston = self.p, self.piston
+        free = piston.volume / piston.bulk_modulus
+        return {"q": self._q, "inv_inertia": 1.0 / p["rotor_inertia"], "torque_per_pa": self._q / p["pump_efficiency"],
+                "inv_c_free": 1.0 / free, "inv_c_return": 1.0 / (free + piston.area ** 2 / piston.k_return),
+                "inv_c_contact": 1.0 / piston.contact_compliance(), "h_max": self._h_max}
 
     def total_damping(self) -> float:
         """b + k_t·K_ω, N·m·s/rad."""

@@ -206,27 +206,31 @@ def _residual(p, s, s0, delta, h, bearing):
 def strut_step(p, x, delta, h, lateral):
     """One backward-Euler step of the stroke to the penetration ``delta`` (m) over ``h`` (s) with the
     transverse axle load ``lateral`` (N) held: solves R(s) = 0 (see module docstring) by Newton from
-    the last stroke, safeguarded by bisection inside the bracket the signs of R give (R increases with
-    s: one root); accumulates the dissipated work and returns the tyre load, N. ``x`` is the state
-    vector (StrutS layout), updated in place."""
+    s0 + ṡ_last·h (the last rate held), safeguarded inside the bracket the signs of R give (R increases
+    with s: one root) by false position, or bisection where that falls on the bracket's edge; a Newton
+    step out of the bracket happens in the knee of the friction's tanh (|ṡ| ≲ v_f), where bisection
+    alone took ≈ 30 iterations. Converged when the step is below STROKE_TOLERANCE. Accumulates the
+    dissipated work and returns the tyre load, N. ``x`` is the state vector (StrutS layout), updated in place."""
     s0 = x[StrutS.stroke]
     bearing = p[StrutP.bearing_friction] * bearing_load(p, s0, lateral)
-    lo, hi = -math.inf, math.inf
-    s = s0
+    lo, hi, r_lo, r_hi = -math.inf, math.inf, 0.0, 0.0
+    s = s0 + x[StrutS.rate] * h
     for _ in range(NEWTON_ITERATIONS):
         r, dr = _residual(p, s, s0, delta, h, bearing)
         if r > 0.0:
-            hi = s
+            hi, r_hi = s, r
         else:
-            lo = s
+            lo, r_lo = s, r
         nxt = s - r / dr
-        if not (lo < nxt < hi):   # Newton left the bracket: bisect (or step out of a one-sided one)
+        if not (lo < nxt < hi):   # Newton left the bracket: false position (or step out of a one-sided one)
             if math.isinf(lo):
                 nxt = hi - 2.0 * max(hi - nxt, 1e-3)
             elif math.isinf(hi):
                 nxt = lo + 2.0 * max(nxt - lo, 1e-3)
             else:
-                nxt = 0.5 * (lo + hi)
+                nxt = (lo * r_hi - hi * r_lo) / (r_hi - r_lo)
+                if not (lo < nxt < hi):
+                    nxt = 0.5 * (lo + hi)
         if abs(nxt - s) <= STROKE_TOLERANCE:
             s = nxt
             break

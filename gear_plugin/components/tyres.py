@@ -421,11 +421,22 @@ LuGreP = layout("LuGreP", Parameters(_LUGRE), "kappa_l")
 
 
 @kernel
+def _power(x, a):
+    """x^a for x ≥ 0, with a = 1 and 2 (the usual Stribeck exponents) as products: the same values as
+    the C library's pow, without its call."""
+    if a == 1.0:
+        return x
+    if a == 2.0:
+        return x * x
+    return x ** a
+
+
+@kernel
 def _lugre_g(p, vr, mu_scale):
     """Stribeck curve g(|v_r|) = mu_scale·(μ_c + (μ_s − μ_c)·exp(−(|v_r|/v_s)^α)) (mu_scale: surface_scale)."""
     mu_c, mu_s, v_s = p[LuGreP.mu_coulomb], p[LuGreP.mu_static], p[LuGreP.stribeck_velocity]
     expo = p[LuGreP.stribeck_exponent]
-    return mu_scale * (mu_c + (mu_s - mu_c) * math.exp(-(abs(vr) / v_s) ** expo))
+    return mu_scale * (mu_c + (mu_s - mu_c) * math.exp(-_power(abs(vr) / v_s, expo)))
 
 
 @kernel
@@ -480,7 +491,7 @@ def _lugre_rates_partials(p, zx, zy, vrx, vry, wr, mu_scale, radius):
     vr = hypot(vrx, vry)
     g = _lugre_g(p, vr, mu_scale)
     a = vr / g
-    a_w = (1.0 + expo * (g - mu_scale * p[LuGreP.mu_coulomb]) * (vr / p[LuGreP.stribeck_velocity]) ** expo / g) / g \
+    a_w = (1.0 + expo * (g - mu_scale * p[LuGreP.mu_coulomb]) * _power(vr / p[LuGreP.stribeck_velocity], expo) / g) / g \
         * _speed_slope(vrx, vr, radius)
     k, k_w = kappa_l * abs(wr), kappa_l * math.copysign(radius, wr)
     return (radius - (sigma0_x * a_w + k_w) * zx, -(sigma0_x * a + k),

@@ -32,8 +32,11 @@ PLACEHOLDER = "__SLOTS__"   # the template line replaced by the slot imports
 def jit_line(name: str, inline: bool = False) -> str:
     """The line compiling ``name`` in a generated module: cached machine code; IEEE division (x/0 gives
     ±inf or NaN, which the callers' guards report, instead of a ZeroDivisionError check on every
-    division); ``inline``: inlined into its compiled callers (no call and array-view overhead)."""
-    options = "cache=True, error_model='numpy'" + (", inline='always'" if inline else "")
+    division); without numba's reference-counting runtime (``_nrt=False``: generated code never
+    allocates and its callers own every array, so the atomic incref/decref pair numba would put around
+    every array argument and view of every kernel call is left out; an allocation in a kernel is then
+    a compile error); ``inline``: inlined into its compiled callers (no call and array-view overhead)."""
+    options = "cache=True, error_model='numpy', _nrt=False" + (", inline='always'" if inline else "")
     return f"{name} = _njit({options})({name})\n"
 
 

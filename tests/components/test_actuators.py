@@ -147,6 +147,30 @@ def test_eha_contact_time_constant_matches_linear_analysis():
     assert t_fraction(p, 0.0, p_final, dt) == pytest.approx(expected, rel=0.10)
 
 
+@pytest.mark.parametrize("fraction", [-0.5, 0.5, 3.0])   # (p·A − F0)/(k_r·g): free, on the return spring, in contact
+def test_eha_rates_are_the_model_equations_in_each_piston_range(fraction):
+    """The EHA kernel's (dω/dt, dp/dt) against J·ω' = k_t·clip(i − K_ω·ω) − b·ω − p·q/η_p and
+    C(p)·p' = q·ω − C_L·p, C(p) = V0/β + A²/k (k = ∞, k_r, k_r + k_s in the three ranges of p·A − F0)
+    written out here: the kernel multiplies by precomputed 1/C and 1/J."""
+    from gear_plugin.components.actuators import _eha_rhs
+
+    v = values("eha")
+    act = build("actuator", "eha")
+    a, f0, kr, ks, g = (v["piston_area"], v["return_spring_preload"], v["return_spring_stiffness"],
+                        v["stack_stiffness"], v["running_clearance"])
+    pres = (f0 + fraction * kr * g) / a
+    k = math.inf if pres * a <= f0 else kr if pres * a - f0 <= kr * g else kr + ks
+    c = v["chamber_volume"] / v["bulk_modulus"] + a * a / k
+    q = v["pump_displacement"] / (2 * math.pi)
+    omega, current = 35.0, 0.6 * v["max_current_a"]
+    torque = v["torque_constant"] * min(max(current - v["damping_gain"] * omega, -v["max_current_a"]),
+                                        v["max_current_a"])
+    domega, dp = _eha_rhs(act.kernel_parameters(), current, omega, pres)
+    assert domega == pytest.approx((torque - v["viscous_friction"] * omega - pres * q / v["pump_efficiency"])
+                                   / v["rotor_inertia"], rel=1e-14)
+    assert dp == pytest.approx((q * omega - v["leakage_coefficient"] * pres) / c, rel=1e-14)
+
+
 def test_hydraulic_time_constant_matches_linearised_valve():
     v = values("hydraulic")
     act = build("actuator", "hydraulic")

@@ -171,6 +171,42 @@ def test_step_under_drag_load_solves_the_force_balance_and_books_the_bearing_wor
     assert strut.friction_work_j == pytest.approx(v["seal_friction"] * th * rate * h, rel=1e-12)
 
 
+def _balance(s: float, v: dict[str, float], s0: float, delta: float, h: float, q: float) -> float:
+    """The backward-Euler force balance written out: F_gas(clip(s)) + F_stop + c·ṡ|ṡ| + (F_seal + F_b)·tanh(ṡ/v_f)
+    − N_t·k_t·max(δ − s − d0, 0), ṡ = (s − s0)/h, the bearings' arms at s0 (clipped to the stroke)."""
+    s_max, k = v["max_stroke"], v["stop_stiffness"]
+    f = gas(v, min(max(s, 0.0), s_max)) + (k * (s - s_max) if s > s_max else k * s if s < 0.0 else 0.0)
+    rate = (s - s0) / h
+    orifice = v["orifice_area"] if rate > 0.0 else v["recoil_orifice_area"]
+    c = v["fluid_density"] * v["hydraulic_area"] ** 3 / (2 * v["discharge_coefficient"] ** 2 * orifice ** 2)
+    sc = min(max(s0, 0.0), s_max)
+    arm, spacing = v["bearing_arm"] - sc, v["bearing_spacing"] + sc
+    coulomb = v["seal_friction"] + v["bearing_friction"] * abs(q) * (2.0 * arm + spacing) / spacing
+    tyre = v["tyres"] * v["tyre_stiffness"] * max(delta - s - v["tyre_offset"], 0.0)
+    return f + c * rate * abs(rate) + coulomb * math.tanh(rate / v["friction_velocity"]) - tyre
+
+
+@settings(max_examples=300, deadline=None)
+@given(variant=st.sampled_from(["a320_main", "a320_nose"]), s0=st.floats(0.0, 1.0), last_rate=st.floats(-1.0, 1.0),
+       move=st.floats(-4e-3, 4e-3), q=st.floats(-2e5, 2e5))
+def test_step_lands_on_the_root_of_the_balance_from_any_start(variant, s0, last_rate, move, q):
+    """Whatever last rate the Newton start s0 + ṡ_last·h is taken from, also in the knee of the friction's
+    tanh (small |ṡ|, where Newton leaves the bracket), the step's stroke is the root of the balance
+    above as scipy's brentq finds it (to 1e-13 m) within 1e-9 m."""
+    from scipy.optimize import brentq
+
+    v, strut = values(variant), build("strut", variant)
+    s_start = s0 * v["max_stroke"]
+    strut.reset(0.2)
+    strut._s[:] = 0.0
+    strut.stroke_m, strut.stroke_rate_mps = s_start, last_rate
+    h = 0.005
+    delta = s_start + strut.tyre_deflection(strut.gas_force(s_start)) + move
+    strut.step(delta, h, q)
+    root = brentq(_balance, s_start - 0.2, s_start + 0.2, args=(v, s_start, delta, h, q), xtol=1e-13, rtol=1e-15)
+    assert strut.stroke_m == pytest.approx(root, abs=1e-9)
+
+
 def test_bearing_friction_off_is_the_strut_without_drag_load():
     """μ_b = 0 under any load steps bit for bit as Q = 0 (the setting that reproduces the earlier runs)."""
     on, off = build("strut", "a320_main", {"bearing_friction": 0.0}), build("strut", "a320_main")

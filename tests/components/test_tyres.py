@@ -516,3 +516,12 @@ def test_coulomb_in_a_wheel_station_reproduces_jsbsim_at_zero_and_full_command()
 def test_coulomb_bad_parameter_is_a_clear_error():
     with pytest.raises(ComponentError, match="slip_velocity"):
         build("tyre", "coulomb_dry", {"slip_velocity": 0.0})
+
+
+@settings(max_examples=300, deadline=None)
+@given(x=st.floats(0.0, 1e3), a=st.sampled_from([1.0, 2.0, 0.5, 1.7]))
+def test_stribeck_power_is_pow(x, a):
+    """x^α of the LuGre Stribeck curve (α = 1 and 2 as products) equals the C library's pow within 1 ulp."""
+    from gear_plugin.components.tyres import _power
+
+    assert _power(x, a) == pytest.approx(math.pow(x, a), rel=2.3e-16, abs=0.0)
