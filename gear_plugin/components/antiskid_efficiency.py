@@ -84,7 +84,12 @@ def steady_fx(tyre, fz: float, vx: float, omega: float, radius: float) -> float:
 
 def peak_braking_mu(tyre, fz: float, v: float, radius: float) -> float:
     """μ_peak(fz, v) (module docstring): the largest steady braking coefficient over slip, -."""
-    mod, p, n, x0, x1 = _bound(tyre)
+    return _peak_mu(_bound(tyre), fz, v, radius)
+
+
+def _peak_mu(bound: tuple[Any, ...], fz: float, v: float, radius: float) -> float:
+    """:func:`peak_braking_mu` with the tyre's :func:`_bound` made once by the caller."""
+    mod, p, n, x0, x1 = bound
     return float(mod.peak_mu(p, n, x0, x1, float(fz), float(v), float(radius), _SLIP_GRID))
 
 
@@ -108,10 +113,12 @@ def braking_efficiency(tyre, radius: float, mu_used: np.ndarray, fz: np.ndarray,
     # the mean load to 3 significant digits (±0.5 %): wheels of one gear, and of both sides of a symmetric
     # stop, share their μ_peak; the built-in models' μ_peak does not depend on the load at all
     load, key, known = float(f"{float(np.mean(fz)):.3g}"), _tyre_key(tyre), {} if peaks is None else peaks
+    bound = None
     for v in v_grid:
         k = (key, load, float(v), radius)
         if key is None or k not in known:
-            known[k] = peak_braking_mu(tyre, load, float(v), radius)
+            bound = _bound(tyre) if bound is None else bound
+            known[k] = _peak_mu(bound, load, float(v), radius)
     mu_peak = np.interp(speed, v_grid, [known[(key, load, float(v), radius)] for v in v_grid])
     ratio = float(np.mean(mu_used[regulated]) / np.mean(mu_peak[regulated])) if regulated.any() else None
     return {"efficiency": ratio, "utilisation": float(np.mean(mu_used) / np.mean(mu_peak)),

@@ -94,6 +94,7 @@ class _Group(NamedTuple):
     layout: np.ndarray            # int64 segment boundaries, as the stations' _lay
     shape: StationShape
     members: np.ndarray           # int64 station indices in the bank, one per row
+    at: int                       # where ``rows`` start in the bank's buffer
 
 
 class _Column(NamedTuple):
@@ -306,8 +307,6 @@ class WheelBank:
     def __init__(self, stations: Sequence[WheelStation]):
         self.stations = list(stations)
         n = len(self.stations)
-        self.inputs = np.zeros((n, 5))
-        self.out = np.zeros((n, 5))
         groups: dict[StationShape, list[int]] = {}
         self._interpreted: list[int] = []
         for j, st in enumerate(self.stations):
@@ -315,13 +314,20 @@ class WheelBank:
                 groups.setdefault(st.shape, []).append(j)
             else:
                 self._interpreted.append(j)
+        # one buffer [inputs n×5 | out n×5 | each group's rows]: the compiled program gets it as one argument
+        widths = [self.stations[members[0]]._W.shape[1] for members in groups.values()]
+        self._buffer = np.zeros(10 * n + sum(len(m) * w for m, w in zip(groups.values(), widths)))
+        self.inputs = self._buffer[:5 * n].reshape(n, 5)
+        self.out = self._buffer[5 * n:10 * n].reshape(n, 5)
         self._groups: list[_Group] = []
-        for shape, members in groups.items():
-            first = self.stations[members[0]]
-            w = np.zeros((len(members), first._W.shape[1]))
+        at = 10 * n
+        for (shape, members), width in zip(groups.items(), widths):
+            w = self._buffer[at:at + len(members) * width].reshape(len(members), width)
             for k, j in enumerate(members):
                 self.stations[j].bind_row(w[k:k + 1])
-            self._groups.append(_Group(shape.module.bank_step, w, first._lay, shape, np.array(members, dtype=np.int64)))
+            self._groups.append(_Group(shape.module.bank_step, w, self.stations[members[0]]._lay, shape,
+                                       np.array(members, dtype=np.int64), at))
+            at += w.size
 
     def step(self, fz, vx, vy, current, v_ref, dt: float, n_sub: int):
         inp = self.inputs
@@ -391,15 +397,14 @@ class WheelBank:
             return run
         mod = program_module(
             [ProgramGroup(g.shape.module, (g.shape.layout, g.shape.n_states, g.shape.has_brake, g.shape.has_antiskid),
-                          tuple(g.members.tolist())) for g in self._groups],
+                          tuple(g.members.tolist()), g.at, g.rows.shape[1]) for g in self._groups],
             tuple(self._column(q).column for q in names), before, after, gather, ctx_records)
-        arrays = [g.rows for g in self._groups]
-        prog = mod.program
+        prog, buffer = mod.program, self._buffer
 
         def run(ctx, tab, dt, n_sub, dst, src=no_src):
             if dt != checked[0] or n_sub != checked[1]:
                 check(dt, n_sub)
-            kind, j = prog(ctx, tab, inp, out, *arrays, dt, n_sub, src, dst)
+            kind, j = prog(ctx, tab, buffer, dt, n_sub, src, dst)
             if kind == 1:
                 self.stations[j]._raise(int(out[j, 3]))
             return j

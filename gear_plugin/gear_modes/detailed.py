@@ -211,6 +211,7 @@ class DetailedGear:
         # the resultant (ctx[contact.GEAR_FORCE]): direction vectors scaled by unit magnitudes
         p.set(f"external_reactions/{GEAR_FORCE}/magnitude", 1.0)
         p.set(f"external_reactions/{GEAR_MOMENT}/magnitude-lbsft", 1.0)
+        self._resultant = self._ctx[contact.GEAR_FORCE]   # (a view made once: slicing per step costs 0.1 µs)
         self._setters = [p.node(f"external_reactions/{GEAR_FORCE}/{a}").set_double_value for a in "xyz"] + \
                         [p.node(f"external_reactions/{GEAR_MOMENT}/{a}").set_double_value for a in "lmn"]
         self.struts.bind(self._ctx, units_, p)
@@ -306,8 +307,8 @@ class DetailedGear:
         if bad >= 0:
             inp = self.bank.inputs
             self._guard(self.wheels[bad], float(inp[bad, 0]), float(tab[bad, contact.V_PEAK]), self.ac.time_s())
-        fx, fy, fz, ml, mm, mn = ctx[contact.GEAR_FORCE].tolist()   # the resultant: six property writes,
-        x, y, z, l, m, n = self._setters                            # unrolled (a loop costs 1.5 times more)
+        fx, fy, fz, ml, mm, mn = self._resultant.tolist()   # the resultant: six property writes,
+        x, y, z, l, m, n = self._setters                    # unrolled (a loop costs 1.5 times more)
         x(fx)
         y(fy)
         z(fz)
