@@ -48,6 +48,8 @@ def test_steered_wheel_sees_the_ground_velocity_rotated(delta_deg):
     assert inp[0, 2] == pytest.approx(-100.0 * FT * math.sin(d), abs=1e-12)
     assert tab[0, c.ZC] == pytest.approx(-120.0 + 12.0 * 0.5)
     assert tab[0, c.COS] == pytest.approx(math.cos(math.radians(123.0) + d))
+    assert tab[0, c.SIN] == pytest.approx(math.sin(math.radians(123.0) + d))
+    assert ctx[c.DCM:c.DCM + 9] == pytest.approx(_dcm(0.0, 0.0, math.radians(123.0)).ravel(), abs=1e-15)   # for resultant
 
 
 def test_load_share_and_brake_current_by_side():
@@ -104,6 +106,7 @@ def test_resultant_gives_the_moment_about_the_cg_of_one_force_per_patch(tyre_mom
     ctx[c.strut_block(2, 1)] = 1.0                       # unit 1: a detailed strut
     ctx[c.PHI], ctx[c.THETA], ctx[c.PSI] = 0.03, -0.05, 2.1
     ctx[c.TYRE_MOMENT] = tyre_moment
+    ctx[c.DCM:c.DCM + 9] = _dcm(ctx[c.PHI], ctx[c.THETA], ctx[c.PSI]).ravel()   # as wheel_inputs leaves it
     cg = np.array([640.0, 2.0, -30.0])
     tab = np.zeros((3, c.COLUMNS))
     tab[:, c.GX], tab[:, c.GY], tab[:, c.ZC] = [200.0, 700.0, 700.0], [0.0, -150.0, 160.0], [-120.0, -110.0, -112.0]

@@ -404,10 +404,10 @@ class WheelBank:
         def run(ctx, tab, dt, n_sub, dst, src=no_src):
             if dt != checked[0] or n_sub != checked[1]:
                 check(dt, n_sub)
-            kind, j = prog(ctx, tab, buffer, dt, n_sub, src, dst)
-            if kind == 1:
-                self.stations[j]._raise(int(out[j, 3]))
-            return j
+            code = prog(ctx, tab, buffer, dt, n_sub, src, dst)
+            if code < -1:   # station −2 − code failed
+                self.stations[-2 - code]._raise(int(out[-2 - code, 3]))
+            return code
         return run
 
     def _column(self, name: str) -> _Column:

@@ -9,8 +9,9 @@ Arrays (JSBSim units in, SI to the stations, JSBSim units out; conversions with 
          mode (0 ideal, 1 estimated), ramp deceleration a_ref m/s², estimated reference v_ref m/s (see
          :func:`reference_update`); tyre moment applied (1) or not (0); written by :func:`wheel_forces`:
          the gear's resultant force X, Y, Z lbf and moment L, M, N lbf·ft (body axes, about the
-         structural origin); body velocities u, v, w ft/s; rates p, q, r rad/s; Euler angles φ, θ, ψ rad;
-         CG x, y, z in; then for the m replaced units j: compression ft (ctx[STRUT + j]),
+         structural origin); the step's C_bn(φ, θ, ψ), row-major (written by :func:`wheel_inputs`, read
+         by :func:`resultant`); body velocities u, v, w ft/s; rates p, q, r rad/s; Euler angles φ, θ, ψ
+         rad; CG x, y, z in; then for the m replaced units j: compression ft (ctx[STRUT + j]),
          strut body z force lbf (ctx[STRUT + m + j]; written by :func:`strut_loads` for a detailed
          strut), then the strut segment: records (STRUT_RECORDS × m, quantity-major) and one block per
          unit at :func:`strut_block` (flag 1 = detailed strut, its kernel vector StrutP, its state StrutS),
@@ -70,8 +71,9 @@ from gear_plugin.fdm.model import body_arm_ft, body_to_ned
 
 FT, LBF = units.FT, units.LBF
 DEMAND_L, DEMAND_R, MAX_FZ, MARGIN, DT, N_UNITS, N_STEERED, N_SUB, REF_MODE, REF_DECEL, V_REF, TYRE_MOMENT, \
-    F_X, F_Y, F_Z, M_ROLL, M_PITCH, M_YAW, U, V, W, P, Q, R, PHI, THETA, PSI, CGX, CGY, CGZ = range(30)
-BODY, STRUT = U, 30
+    F_X, F_Y, F_Z, M_ROLL, M_PITCH, M_YAW, DCM = range(19)
+U, V, W, P, Q, R, PHI, THETA, PSI, CGX, CGY, CGZ, STRUT = range(DCM + 9, DCM + 22)
+BODY = U   # BODY_PROPERTIES and then the units' compressions (STRUT) are one gathered block
 GEAR_FORCE = slice(F_X, M_YAW + 1)   # the gear's resultant in body axes: force lbf, moment lbf·ft (see wheel_forces)
 REFERENCE_MODES = ("ideal", "estimated")   # ctx[REF_MODE] = index
 STRUT_RECORDS = ("gear_load_n", "compression_m", "strut_stroke_m", "tyre_deflection_m")
@@ -161,6 +163,11 @@ def wheel_inputs(ctx, tab, inp):
     m = int(ctx[N_UNITS])
     strut_loads(ctx, m)
     dcm = body_to_ned(ctx[PHI], ctx[THETA], ctx[PSI])
+    for i in range(3):
+        for j in range(3):
+            ctx[DCM + 3 * i + j] = dcm[i][j]
+    psi = ctx[PSI]
+    cos_psi, sin_psi = math.cos(psi), math.sin(psi)
     for k in range(tab.shape[0]):
         j = STRUT + int(tab[k, UNIT])
         zc = tab[k, GZ] + units.IN_PER_FT * ctx[j]
@@ -170,7 +177,8 @@ def wheel_inputs(ctx, tab, inp):
         vcz = ctx[W] + ctx[P] * ry - ctx[Q] * rx
         v_n = FT * (dcm[0][0] * vcx + dcm[0][1] * vcy + dcm[0][2] * vcz)
         v_e = FT * (dcm[1][0] * vcx + dcm[1][1] * vcy + dcm[1][2] * vcz)
-        c, sn = math.cos(ctx[PSI] + tab[k, DELTA]), math.sin(ctx[PSI] + tab[k, DELTA])
+        delta = tab[k, DELTA]   # (an unsteered wheel: ψ_w = ψ + 0 = ψ, its cosine and sine as ψ's)
+        c, sn = (cos_psi, sin_psi) if delta == 0.0 else (math.cos(psi + delta), math.sin(psi + delta))
         vx = v_n * c + v_e * sn + tab[k, DVX]
         lb = leg_block(m, int(tab[k, UNIT]))
         if ctx[lb] == 1.0:   # compliant leg: the contact patch moves fore-aft with the axle
@@ -247,7 +255,8 @@ def resultant(ctx, tab):
     """ctx[GEAR_FORCE] = the resultant force (lbf) at the structural origin and moment (lbf·ft) about
     it, body axes, of every wheel's tab forces (module docstring)."""
     m = int(ctx[N_UNITS])
-    dcm = body_to_ned(ctx[PHI], ctx[THETA], ctx[PSI])
+    dcm = ((ctx[DCM], ctx[DCM + 1], ctx[DCM + 2]), (ctx[DCM + 3], ctx[DCM + 4], ctx[DCM + 5]),
+           (ctx[DCM + 6], ctx[DCM + 7], ctx[DCM + 8]))   # C_bn of wheel_inputs (the same attitude)
     f_x = f_y = f_z = m_x = m_y = m_z = 0.0
     for k in range(tab.shape[0]):
         down = tab[k, F_D] if ctx[strut_block(m, int(tab[k, UNIT]))] == 1.0 else 0.0

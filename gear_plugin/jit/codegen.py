@@ -134,9 +134,8 @@ def program_module(groups: Sequence[ProgramGroup], cols: tuple[int, ...], before
     kernels. The generated ``program(ctx, tab, bank, dt, n_sub, src, dst)`` takes the n rows' inputs,
     outputs and groups in one float buffer ``bank``: inp = bank[:5n] (n × 5), out = bank[5n:10n] and
     W_g = bank[at_g:at_g + len(indices_g)·width_g] (C order), one argument instead of 2 + groups (each
-    array argument costs a numba call ≈ 80 ns). It returns
-    (0, −1) when all went well, (1, j) when row j failed (stopping there), (2, k) when ``after``
-    returned k ≥ 0. It first copies ctx[c] = src[s] for every (s, c) of ``gather`` (the caller's
+    array argument costs a numba call ≈ 80 ns). It returns one int (no tuple to box): −1 when all
+    went well, −2 − j when row j failed (stopping there), k when ``after`` returned k ≥ 0. It first copies ctx[c] = src[s] for every (s, c) of ``gather`` (the caller's
     inputs, e.g. its state row); it writes dst[q·n + j] = W_g[row of j, cols[q]] for every row j (the
     records of the step, column-major), and after ``after`` dst[len(cols)·n + q] = ctx[ctx_records[q]].
     """
@@ -169,15 +168,15 @@ def program_module(groups: Sequence[ProgramGroup], cols: tuple[int, ...], before
             else:
                 args.append(_literal(value))
         body += [f"    bad = _bank{g}(W{g}, {', '.join(args)}, _IDX{g}, inp, dt, n_sub, out)",
-                 "    if bad >= 0:", f"        return 1, _IDX{g}[bad]",
+                 "    if bad >= 0:", f"        return -2 - _IDX{g}[bad]",
                  f"    for k in range(W{g}.shape[0]):", f"        for q in range({len(cols)}):",
                  f"            dst[q * n + _IDX{g}[k]] = W{g}[k, _COLS[q]]"]
-    body += ["    bad = _after(ctx, tab, inp, out)", "    if bad >= 0:", "        return 2, bad"]
+    body += ["    bad = _after(ctx, tab, inp, out)", "    if bad >= 0:", "        return bad"]
     if ctx_records:
         head.append(f"_CTX_RECORDS = {_literal(tuple(ctx_records))}")
         body += [f"    at = {len(cols)} * n", f"    for q in range({len(ctx_records)}):",
                  "        dst[at + q] = ctx[_CTX_RECORDS[q]]"]
-    body += ["    return 0, -1"]
+    body += ["    return -1"]
     source = "\n".join([*head, "", "", *body, "", "", jit_line("program")])
     mod = load_generated("gp_program", source, dependencies([before, after]))
     _PROGRAMS[key] = mod

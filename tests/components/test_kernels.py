@@ -230,6 +230,28 @@ def test_bank_program_compiled_equals_the_sequence_in_python():
     assert runs[0][-1] == 0                             # the screen names the first nose wheel
 
 
+def test_bank_program_names_a_failed_station_as_the_sequence_in_python():
+    """A NaN forward speed reaches the braked mains: their brake refuses the NaN power inside the
+    compiled call (the status code it returns names the station) with the same error as the stations
+    stepped one by one in Python."""
+    from gear_plugin.fdm import contact as c
+    from gear_plugin.gear_modes.detailed import RECORDED
+
+    errors = []
+    for compiled in (True, False):
+        stations = ([_station("brush_dry", brake=None, antiskid=None, wheel="a320_nose", compiled=compiled)
+                     for _ in range(2)] + [_station("lugre_dry", compiled=compiled) for _ in range(4)])
+        for s in stations:
+            s.reset(36.0 / s.wheel.radius)
+        step = WheelBank(stations).program(c.wheel_inputs, c.wheel_forces, RECORDED, gather=[(1, c.U)])
+        ctx, tab = _contact_arrays()
+        with pytest.raises(Exception) as err:
+            step(ctx, tab, 1 / 200, 1, np.empty(len(RECORDED) * 6), np.array([0.0, math.nan]))
+        errors.append((type(err.value), str(err.value)))
+    assert errors[0] == errors[1]
+    assert "brake absorb" in errors[0][1]
+
+
 def test_cache_fingerprint_names_the_kernel_layouts():
     """A changed parameter order (or a renamed entry) of a kernel layout gives another cache entry:
     numba freezes the IntEnum members into the machine code as constants."""
