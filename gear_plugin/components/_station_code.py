@@ -12,7 +12,9 @@ A component kind offers these kernels (``KERNELS`` of the model class, functions
               temperature(p, s) -> heat-sink temperature, K
     antiskid  current(p, s, demand_a, wheel_mps, ref_mps, dt) -> A
 
-over its parameter vector ``p`` (``kernel_parameters()``) and its float64 state array ``_s``. A
+over its parameter vector ``p`` (``kernel_parameters()``) and its float64 state array ``_s``. Kernels
+are compiled without numba's runtime (jit.codegen.jit_line): they may slice their arrays but not
+allocate new ones (an allocation is a numba typing error at the first compilation). A
 model without ``KERNELS`` (a user plug-in, an FMU) still works: its station runs the same template
 interpreted, the slots bound to ``_station_interpreted`` (the objects' methods).
 """
