@@ -422,8 +422,8 @@ LuGreP = layout("LuGreP", Parameters(_LUGRE), "kappa_l")
 
 @kernel
 def _power(x, a):
-    """x^a for x ≥ 0, with a = 1 and 2 (the usual Stribeck exponents) as products: the same values as
-    the C library's pow, without its call."""
+    """x^a for x ≥ 0, with a = 1 and 2 (the usual Stribeck exponents) as x and x·x: exact and correctly
+    rounded (the C library's pow is within 1 ulp of them), without its call."""
     if a == 1.0:
         return x
     if a == 2.0:
