@@ -271,17 +271,21 @@ def _piston_stored_volume(p, pres):
 
 
 @kernel
-def _piston_compliance(p, pres):
-    area, preload = p[PistonP.piston_area], p[PistonP.return_spring_preload]
-    k_return, k_stack, gap = p[PistonP.return_spring_stiffness], p[PistonP.stack_stiffness], \
-        p[PistonP.running_clearance]
-    f = pres * area - preload
+def _piston_range(p, pres):
+    """Where the pistons are at pressure ``pres``: 0 free (p·A ≤ F0), 1 on the return springs
+    (p·A − F0 ≤ k_r·g), 2 against the stack."""
+    f = pres * p[PistonP.piston_area] - p[PistonP.return_spring_preload]
     if f <= 0.0:
-        stiffness = math.inf
-    elif f <= k_return * gap:
-        stiffness = k_return
-    else:
-        stiffness = k_return + k_stack
+        return 0
+    if f <= p[PistonP.return_spring_stiffness] * p[PistonP.running_clearance]:
+        return 1
+    return 2
+
+
+@kernel
+def _piston_compliance(p, pres):
+    area, k_return = p[PistonP.piston_area], p[PistonP.return_spring_stiffness]
+    stiffness = (math.inf, k_return, k_return + p[PistonP.stack_stiffness])[_piston_range(p, pres)]
     return p[PistonP.chamber_volume] / p[PistonP.bulk_modulus] + area * area / stiffness
 
 
@@ -339,7 +343,8 @@ _EHA = Parameters({
     **_PISTON,
 })
 # derived: q = D/(2π) in m³/rad, 1/J, q/η_p, 1/C of the three piston ranges (_eha_inverse_compliance),
-# RK4 step bound; the reciprocals keep the divisions out of the RK4 stages
+# RK4 step bound; the reciprocals keep the divisions out of the RK4 stages (the three 1/C consecutive,
+# indexed by _piston_range)
 EhaP = layout("EhaP", PistonP, _EHA, "q", "inv_inertia", "torque_per_pa", "inv_c_free", "inv_c_return",
               "inv_c_contact", "h_max")
 EhaS = layout("EhaS", "omega", "pressure_pa", "force_n")
@@ -348,12 +353,7 @@ EhaS = layout("EhaS", "omega", "pressure_pa", "force_n")
 @kernel
 def _eha_inverse_compliance(p, pres):
     """1/C(p), Pa/m³, of :func:`_piston_compliance` from the precomputed reciprocals of its three ranges."""
-    f = pres * p[PistonP.piston_area] - p[PistonP.return_spring_preload]
-    if f <= 0.0:
-        return p[EhaP.inv_c_free]
-    if f <= p[PistonP.return_spring_stiffness] * p[PistonP.running_clearance]:
-        return p[EhaP.inv_c_return]
-    return p[EhaP.inv_c_contact]
+    return p[EhaP.inv_c_free + _piston_range(p, pres)]
 
 
 @kernel

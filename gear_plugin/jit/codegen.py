@@ -135,8 +135,8 @@ def program_module(groups: Sequence[ProgramGroup], cols: tuple[int, ...], before
     outputs and groups in one float buffer ``bank``: inp = bank[:5n] (n × 5), out = bank[5n:10n] and
     W_g = bank[at_g:at_g + len(indices_g)·width_g] (C order), one argument instead of 2 + groups (each
     array argument costs a numba call ≈ 80 ns). It returns one int (no tuple to box): −1 when all
-    went well, −2 − j when row j failed (stopping there), k when ``after`` returned k ≥ 0. It first copies ctx[c] = src[s] for every (s, c) of ``gather`` (the caller's
-    inputs, e.g. its state row); it writes dst[q·n + j] = W_g[row of j, cols[q]] for every row j (the
+    went well, −2 − j when row j failed (stopping there), k when ``after`` returned k ≥ 0. It first
+    copies ctx[c] = src[s] for every (s, c) of ``gather`` (the caller's inputs, e.g. its state row); it writes dst[q·n + j] = W_g[row of j, cols[q]] for every row j (the
     records of the step, column-major), and after ``after`` dst[len(cols)·n + q] = ctx[ctx_records[q]].
     """
     key = (tuple((g.module.__name__, *g[1:]) for g in groups), cols,
