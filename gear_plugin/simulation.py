@@ -16,6 +16,7 @@ import math
 import os
 import sys
 from dataclasses import dataclass, field
+from typing import Callable
 
 import numpy as np
 from tqdm import tqdm
@@ -114,6 +115,10 @@ class RowStore:
     def __len__(self) -> int:
         return self._used
 
+    def drop_last(self) -> None:
+        """Give back the row :meth:`next` gave last."""
+        self._used -= 1
+
     def keep(self, mask: np.ndarray) -> None:
         """Keep only the rows where ``mask`` (one bool per row) holds, in order, in place."""
         kept = self._rows[:self._used][mask]
@@ -202,7 +207,8 @@ class Simulation:
         self._run = _RunState(RowStore(at_proc + len(proc_names), capacity), names, proc_names, width, at_proc,
                               s.time_limit_s, bar, every=every, row_limit=row_limit, dt=1.0 / s.rate_hz,
                               hold=s.hold_after_stop_s,
-                              scratch=np.empty(at_proc + len(proc_names)))
+                              scratch=np.empty(at_proc + len(proc_names)), spare=np.empty(at_proc + len(proc_names)),
+                              read=self.state.reader.read, plan=self.state.reader.plan)
 
     def step(self) -> bool:
         """One JSBSim step of the coupled model at :attr:`time_s`: read the state, the procedure's
@@ -214,19 +220,20 @@ class Simulation:
         r = self._run
         if r.done:
             return False
-        raw = self.state.read()
-        t = raw[TIME] - self.t0
-        if t > r.t_end:
+        keep = r.k % r.every == 0
+        row = r.rows.next() if keep and len(r.rows) < r.row_limit else r.spare
+        r.read(r.plan, row)   # the state into row[:width], one compiled call
+        t = float(row[TIME]) - self.t0
+        if t > r.t_end:   # not taken: the row read is given back
+            if row is not r.spare:
+                r.rows.drop_last()
             self._end()
             return False
-        speed = raw[VG] * units.FT   # vg ft/s → m/s (the SI series' ground_speed_mps, fdm/state.py derive)
-        keep = r.k % r.every == 0
-        if keep and len(r.rows) >= r.row_limit:
-            self._thin()
-        row = r.rows.next() if keep else r.scratch
+        if row is r.spare:
+            row = self._kept_when_full(row) if keep else self._swap_scratch()
+        speed = float(row[VG]) * units.FT   # vg ft/s → m/s (the SI series' ground_speed_mps, fdm/state.py derive)
         r.last_kept = keep
-        demand = self.procedure.step(t, raw, speed, row[r.at_proc:])
-        row[:r.width] = raw
+        demand = self.procedure.step(t, row, speed, row[r.at_proc:])
         row[r.width], row[r.width + 1] = demand   # (two scalar stores: cheaper than a slice)
         self.gear.apply(demand, r.dt, row, row[r.width + 2:r.at_proc])
         if not math.isfinite(speed):
@@ -257,6 +264,21 @@ class Simulation:
             mask[r.n_stop - 1] = True
             r.n_stop = int(np.count_nonzero(mask[:r.n_stop]))
         r.rows.keep(mask)
+
+    def _kept_when_full(self, row: np.ndarray) -> np.ndarray:
+        """A step to keep with the record at its row limit: the record thinned, then the step's
+        row (read into ``row``) appended; returns the appended row."""
+        self._thin()
+        kept = self._run.rows.next()
+        kept[:self._run.width] = row[:self._run.width]
+        return kept
+
+    def _swap_scratch(self) -> np.ndarray:
+        """A step not kept: its row (read into the spare) becomes the scratch row, the old scratch
+        the spare; the scratch always holds the last step taken (:meth:`_keep_last`)."""
+        r = self._run
+        r.scratch, r.spare = r.spare, r.scratch
+        return r.scratch
 
     def _keep_last(self) -> None:
         """The step just taken is kept in the record (the scratch row appended if it was not)."""
@@ -332,7 +354,10 @@ class _RunState:
     row_limit: int = 1 << 62   # rows kept at most (thinned beyond)
     dt: float = 0.005       # JSBSim step, s
     hold: float = 0.0       # simulation.hold_after_stop_s
-    scratch: np.ndarray | None = None   # the row of a step not kept
+    scratch: np.ndarray | None = None   # the row of the last step taken and not kept
+    spare: np.ndarray | None = None     # the row a step is read into when it may not be kept
+    read: Callable = None               # the state reader (AircraftState.reader): read(plan, row)
+    plan: object = None
     reason: str = "time_limit"
     n_stop: int | None = None
     done: bool = False

@@ -89,6 +89,10 @@ class Props:
     def set(self, path: str, value: float) -> None:
         self.node(path, create=True).set_double_value(float(value))
 
+    def wrapper(self, path: str):
+        """A new Python wrapper of the (existing) node ``path``, not the cached one (fdm/native.py's check)."""
+        return self._pm.get_node(path)
+
 
 @kernel
 def body_to_ned(phi, theta, psi):

@@ -1,7 +1,7 @@
 """The aircraft state at the JSBSim boundary: read raw per step, converted to SI after the run.
 
-Per step :meth:`AircraftState.read` returns the raw JSBSim values (ft, lbf, rad, in) of a fixed list
-of properties, one node read each; the run stores them as they are. :meth:`AircraftState.derive`
+Per step :attr:`AircraftState.reader` writes the raw JSBSim values (ft, lbf, rad, in) of a fixed list
+of properties into the run's row, in one compiled call (fdm/native.py); the run stores them as they are. :meth:`AircraftState.derive`
 turns the stored columns into the SI channels of the time series, vectorised over the whole run:
 
     along, cross of the CG         runway frame (RunwayFrame) of (n, e) from brake release, m
@@ -26,6 +26,7 @@ import numpy as np
 
 from gear_plugin import units
 from gear_plugin.fdm.model import AircraftModel, body_arm_ft, body_to_ned
+from gear_plugin.fdm.native import NodeReader
 from gear_plugin.unit_names import slug
 
 _SCALARS = ("simulation/sim-time-sec", "position/from-start-neu-n-ft", "position/from-start-neu-e-ft",
@@ -55,23 +56,25 @@ class AircraftState:
                  *(f"gear/unit[{c.index}]/{q}" for c in aircraft.bogeys() for q in _PER_GEAR)]
         paths += [q for q in dict.fromkeys(extra) if q not in paths]
         self._index = {path: i for i, path in enumerate(paths)}
-        self._getters = [aircraft.props.node(path).get_double_value for path in paths]   # bound once: ~10 ns a read less
-        self.width = len(self._getters)
+        self.reader = NodeReader(aircraft.props, paths)
+        self.width = len(paths)
 
-    def read(self) -> list[float]:
-        """The raw values: :data:`_SCALARS`, settings and thrusts (lbf), 4 per BOGEY (x, y, z in,
-        compression ft), the extras."""
-        return [get() for get in self._getters]
+    def read(self) -> np.ndarray:
+        """The raw values, a new array: :data:`_SCALARS`, settings and thrusts (lbf), 4 per BOGEY
+        (x, y, z in, compression ft), the extras (the run loop calls :attr:`reader` into its row instead)."""
+        out = np.empty(self.width)
+        self.reader.read(self.reader.plan, out)
+        return out
 
     def columns(self, paths: Sequence[str]) -> tuple[int, ...]:
         """Where the values of ``paths`` (read, or extras given) are in a :meth:`read` row."""
         return tuple(self._index[q] for q in paths)
 
     @staticmethod
-    def thrust_setting_n(raw: list[float], n_engines: int) -> float:
+    def thrust_setting_n(raw: np.ndarray, n_engines: int) -> float:
         """Total thrust of the engines' power settings without the speed lapse, N (the autobrake's input)."""
         total = 0.0
-        for lbf in raw[SETTINGS_AT:SETTINGS_AT + n_engines]:   # (a loop: cheaper per step than sum(map(...)))
+        for lbf in raw[SETTINGS_AT:SETTINGS_AT + n_engines].tolist():   # (Python floats: cheaper per step than numpy's)
             total += lbf * units.LBF   # = units.lbf_to_n(lbf)
         return total
 

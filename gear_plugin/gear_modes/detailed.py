@@ -47,6 +47,7 @@ from gear_plugin.far25_wet import ANTISKID_EFFICIENCY, tyre_surface
 from gear_plugin.fmi import build_fmu_component, is_fmu_variant
 from gear_plugin.fdm import contact
 from gear_plugin.fdm.model import AircraftModel
+from gear_plugin.fdm.native import NodeWriter
 from gear_plugin.fdm.state import record_every
 from gear_plugin.gear_modes.struts import GearStruts
 from gear_plugin.gear_system import GearSystem, UnitSpec, lever_rule_loads, load_gear_system
@@ -240,8 +241,9 @@ class DetailedGear:
         p.set(f"external_reactions/{GEAR_FORCE}/magnitude", 1.0)
         p.set(f"external_reactions/{GEAR_MOMENT}/magnitude-lbsft", 1.0)
         self._resultant = self._ctx[contact.GEAR_FORCE]   # (a view made once: slicing per step costs 0.1 µs)
-        self._setters = [p.node(f"external_reactions/{GEAR_FORCE}/{a}").set_double_value for a in "xyz"] + \
-                        [p.node(f"external_reactions/{GEAR_MOMENT}/{a}").set_double_value for a in "lmn"]
+        forces = NodeWriter(p, [f"external_reactions/{GEAR_FORCE}/{a}" for a in "xyz"] +
+                            [f"external_reactions/{GEAR_MOMENT}/{a}" for a in "lmn"])
+        self._write_forces, self._forces_plan = forces.write, forces.plan
         self.struts.bind(self._ctx, units_, p)
         self._bind_legs(units_)
         self._substeps = self.sc.gear.substeps
@@ -337,14 +339,7 @@ class DetailedGear:
             self._guard(self.wheels[bad], float(inp[bad, 0]), float(tab[bad, contact.V_PEAK]), self.ac.time_s())
         if self.supply is not None:
             self._share_power(record)
-        fx, fy, fz, ml, mm, mn = self._resultant.tolist()   # the resultant: six property writes,
-        x, y, z, l, m, n = self._setters                    # unrolled (a loop costs 1.5 times more)
-        x(fx)
-        y(fy)
-        z(fz)
-        l(ml)
-        m(mm)
-        n(mn)
+        self._write_forces(self._forces_plan, self._resultant)   # the resultant: six writes, one compiled call
 
     def _current_at_full(self, station: WheelStation) -> float:
         if station.actuator is None:

@@ -39,7 +39,7 @@ class Procedure(Protocol):
     def channel_names(self) -> list[str]:
         """Names (with their SI unit suffix) of the per-step channels ``step`` records."""
 
-    def step(self, t: float, raw: list[float], speed: float, record: np.ndarray) -> tuple[float, float]:
+    def step(self, t: float, raw: np.ndarray, speed: float, record: np.ndarray) -> tuple[float, float]:
         """Commands of this step: the left/right brake demand (0..1) returned, the rest set in JSBSim."""
 
     def ended(self, t: float, speed: float) -> bool:

@@ -108,7 +108,7 @@ class Landing:
     def channel_names(self) -> list[str]:
         return list(self.CHANNELS) + (self.pilot.channel_names() if self.pilot is not None else [])
 
-    def step(self, t: float, raw: list[float], speed: float, record: np.ndarray) -> tuple[float, float]:
+    def step(self, t: float, raw: np.ndarray, speed: float, record: np.ndarray) -> tuple[float, float]:
         self._along = self._frame.along_cross(units.ft_to_m(raw[N]), units.ft_to_m(raw[E]))[0]
         height = self._height_m(raw) if self._t_td is None else 0.0
         if self._along_50 is None and self.p.start_height_m >= SCREEN_M and height <= SCREEN_M:
@@ -142,7 +142,7 @@ class Landing:
             return demand, demand
         return self.pilot.step(t, raw, speed, demand, record[len(self.CHANNELS):])
 
-    def _touchdown(self, t: float, raw: list[float], speed: float) -> None:
+    def _touchdown(self, t: float, raw: np.ndarray, speed: float) -> None:
         """Main-gear contact: record it, schedule derotation, spoilers, reversers and brakes."""
         self._t_td, self._theta_td = t, raw[THETA]
         self.timeline.record("touchdown", t)
@@ -186,7 +186,7 @@ class Landing:
     def _full_brakes(self, t: float) -> None:
         self._demand = 1.0
 
-    def _height_m(self, raw: list[float]) -> float:
+    def _height_m(self, raw: np.ndarray) -> float:
         """Height of the lowest wheel (strut extended) above the runway, m (wings level)."""
         return units.ft_to_m(self._h_agl.get_double_value()) - lowest_depth_m(self._arms, raw[THETA])
 
@@ -218,7 +218,7 @@ class Landing:
             return p.flare_sink_mps + (self._w_flare - p.flare_sink_mps) * h / p.flare_height_m
         return math.sqrt(p.flare_sink_mps**2 + 2.0 * (p.flare_load_factor - 1.0) * units.G0 * h)
 
-    def _pitch(self, t: float, raw: list[float], height: float) -> float:
+    def _pitch(self, t: float, raw: np.ndarray, height: float) -> float:
         """Elevator and aileron orders (module docstring); returns θ_c, rad."""
         p = self.p
         if self._nose_down:

@@ -126,7 +126,7 @@ class GroundPilot:
         bound = p.pedal_limit / (self._gain * p.heading_integral_gain)
         self._integral = min(max(self._integral + e * self._dt, -bound), bound)
 
-    def step(self, t: float, raw: list[float], speed: float, demand: float, record: np.ndarray) -> tuple[float, float]:
+    def step(self, t: float, raw: np.ndarray, speed: float, demand: float, record: np.ndarray) -> tuple[float, float]:
         """Set pedals, tiller and rudder for the next step; return the (left, right) brake demand."""
         p = self.p
         _, cross = self._frame.along_cross(units.ft_to_m(raw[N]), units.ft_to_m(raw[E]))

@@ -63,7 +63,7 @@ class _Rto:
     def channel_names(self) -> list[str]:
         return self.pilot.channel_names() if self.pilot is not None else []
 
-    def _command(self, t: float, raw: list[float], speed: float, demand: float,
+    def _command(self, t: float, raw: np.ndarray, speed: float, demand: float,
                  record: np.ndarray) -> tuple[float, float]:
         if self.pilot is None:
             return demand, demand
@@ -110,7 +110,7 @@ class ScheduledRto(_Rto):
         if e.reverser:
             tl.schedule("reversers", self._first_cut + engines.reverser_delay_s, _nothing)
 
-    def step(self, t: float, raw: list[float], speed: float, record: np.ndarray) -> tuple[float, float]:
+    def step(self, t: float, raw: np.ndarray, speed: float, record: np.ndarray) -> tuple[float, float]:
         self._t = t
         if t >= self.timeline.next_s:
             self.timeline.due(t)
@@ -160,7 +160,7 @@ class FarRto(_Rto):
         self._spoiler = self.props.node("fcs/spoiler-cmd-norm")
         self._spoiler.set_double_value(0.0)
 
-    def step(self, t: float, raw: list[float], speed: float, record: np.ndarray) -> tuple[float, float]:
+    def step(self, t: float, raw: np.ndarray, speed: float, record: np.ndarray) -> tuple[float, float]:
         self._speed = speed
         if self._trigger_mps is not None:
             self._watch_speed(t)

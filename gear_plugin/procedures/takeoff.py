@@ -76,7 +76,7 @@ class ContinuedTakeoff:
     def channel_names(self) -> list[str]:
         return list(self.CHANNELS) + (self.pilot.channel_names() if self.pilot is not None else [])
 
-    def step(self, t: float, raw: list[float], speed: float, record: np.ndarray) -> tuple[float, float]:
+    def step(self, t: float, raw: np.ndarray, speed: float, record: np.ndarray) -> tuple[float, float]:
         cas = units.ft_to_m(self._cas.get_double_value())
         along, cross = self._frame.along_cross(units.ft_to_m(raw[N]), units.ft_to_m(raw[E]))
         if self._x0 is None:
@@ -112,7 +112,7 @@ class ContinuedTakeoff:
         self.timeline.record("engine_failure", t)
         self._v["v_ef_cas_mps"] = cas
 
-    def _pitch(self, t: float, raw: list[float]) -> float:
+    def _pitch(self, t: float, raw: np.ndarray) -> float:
         """Elevator and aileron orders of the attitude controller; returns θ_c, rad."""
         ramp = self._theta0 + self._rate * (t - self._t_r)
         theta_c, q_c = (ramp, self._rate) if ramp < self._theta_target else (self._theta_target, 0.0)
@@ -132,7 +132,7 @@ class ContinuedTakeoff:
         to = self.to
         return -(to.pitch_gain * err + to.pitch_integral_gain * integral + to.pitch_rate_gain * q_err)
 
-    def _lowest_wheel_m(self, raw: list[float]) -> float:
+    def _lowest_wheel_m(self, raw: np.ndarray) -> float:
         """Height of the lowest wheel of the extended gear above the runway, m (module docstring)."""
         down = body_to_ned(raw[PHI], raw[THETA], raw[PSI])[2]
         offset = max(down[0] * r[0] + down[1] * r[1] + down[2] * r[2] for r in self._arms)
