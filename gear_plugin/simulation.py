@@ -97,37 +97,38 @@ def _optional(module: str):
 
 class RowStore:
     """Rows of floats in one array of ``capacity`` rows (pages untouched until written), doubled
-    when full: no allocation per step, and :meth:`array` is a view, not a copy."""
+    when full: no allocation per step, and :meth:`array` is a view, not a copy. :attr:`used`: the rows
+    given so far (``len``; an attribute, read every step)."""
 
     def __init__(self, width: int, capacity: int = 4096):
         self._rows = np.empty((max(capacity, 1), width))
-        self._used = 0
+        self.used = 0
 
     def next(self) -> np.ndarray:
         """The next (uninitialised) row, a view to fill."""
-        if self._used == self._rows.shape[0]:
-            grown = np.empty((2 * self._used, self._rows.shape[1]))
-            grown[:self._used] = self._rows
+        if self.used == self._rows.shape[0]:
+            grown = np.empty((2 * self.used, self._rows.shape[1]))
+            grown[:self.used] = self._rows
             self._rows = grown
-        self._used += 1
-        return self._rows[self._used - 1]
+        self.used += 1
+        return self._rows[self.used - 1]
 
     def __len__(self) -> int:
-        return self._used
+        return self.used
 
     def drop_last(self) -> None:
         """Give back the row :meth:`next` gave last."""
-        self._used -= 1
+        self.used -= 1
 
     def keep(self, mask: np.ndarray) -> None:
         """Keep only the rows where ``mask`` (one bool per row) holds, in order, in place."""
-        kept = self._rows[:self._used][mask]
+        kept = self._rows[:self.used][mask]
         self._rows[:len(kept)] = kept
-        self._used = len(kept)
+        self.used = len(kept)
 
     def array(self) -> np.ndarray:
         """All rows so far, (len × width), a view."""
-        return self._rows[:self._used]
+        return self._rows[:self.used]
 
 
 class Simulation:
@@ -208,7 +209,7 @@ class Simulation:
                               s.time_limit_s, bar, every=every, row_limit=row_limit, dt=1.0 / s.rate_hz,
                               hold=s.hold_after_stop_s,
                               scratch=np.empty(at_proc + len(proc_names)), spare=np.empty(at_proc + len(proc_names)),
-                              read=self.state.reader.read, plan=self.state.reader.plan)
+                              read=self.state.reader.read, plan=self.state.reader.plan, run=self.aircraft.fdm.run)
 
     def step(self) -> bool:
         """One JSBSim step of the coupled model at :attr:`time_s`: read the state, the procedure's
@@ -221,7 +222,7 @@ class Simulation:
         if r.done:
             return False
         keep = r.k % r.every == 0
-        row = r.rows.next() if keep and len(r.rows) < r.row_limit else r.spare
+        row = r.rows.next() if keep and r.rows.used < r.row_limit else r.spare
         r.read(r.plan, row)   # the state into row[:width], one compiled call
         t = float(row[TIME]) - self.t0
         if t > r.t_end:   # not taken: the row read is given back
@@ -246,7 +247,7 @@ class Simulation:
             if r.hold == 0.0:
                 r.done = True
                 return False
-        self.aircraft.fdm.run()
+        r.run()
         if t >= r.shown + 1.0:
             r.bar.update(int(t) - r.shown)
             r.shown = int(t)
@@ -358,6 +359,7 @@ class _RunState:
     spare: np.ndarray | None = None     # the row a step is read into when it may not be kept
     read: Callable = None               # the state reader (AircraftState.reader): read(plan, row)
     plan: object = None
+    run: Callable = None                # the FGFDMExec's run (bound once)
     reason: str = "time_limit"
     n_stop: int | None = None
     done: bool = False

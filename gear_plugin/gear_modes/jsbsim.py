@@ -47,7 +47,7 @@ class JsbsimGear:
             for node, dry in self._wet:
                 node.set_double_value(grooved_braking_coefficient(dry))
             self._wet = []
-        self._cmd = [p.node(f"fcs/{side}-brake-cmd-norm", create=True) for side in ("left", "right")]
+        self._cmd_setters = [p.node(f"fcs/{side}-brake-cmd-norm", create=True).set_double_value for side in ("left", "right")]
 
     def state_properties(self) -> tuple[str, ...]:
         return ("velocities/vg-fps",) if self._wet else ()
@@ -57,8 +57,9 @@ class JsbsimGear:
 
     def apply(self, demand: tuple[float, float], dt: float, raw: np.ndarray, record: np.ndarray) -> None:
         """Set the left / right brake demand (0..1) for the next JSBSim step (no channels to record)."""
-        for node, value in zip(self._cmd, demand):
-            node.set_double_value(value)
+        left, right = self._cmd_setters   # (two calls: cheaper per step than a loop)
+        left(demand[0])
+        right(demand[1])
         if self._wet:
             factor = wet_mu_max_kernel(raw[self._vg_at] * units.FT, self.sc.checks.tyre_pressure_psi) / WET_REFERENCE_MU
             for node, dry in self._wet:
