@@ -21,10 +21,11 @@ from typing import Callable
 import numpy as np
 from tqdm import tqdm
 
-from gear_plugin import units
+from gear_plugin import extremes, units
 from gear_plugin.checks import evaluate_checks
 from gear_plugin.errors import SimulationError
 from gear_plugin.explain import explain_checks
+from gear_plugin.extremes import RunSeries, series_abs_max, series_max
 from gear_plugin.fdm.model import AircraftModel
 from gear_plugin.fdm.state import TIME, VG, AircraftState
 from gear_plugin.gear_modes import GearMode, make_gear_mode
@@ -196,20 +197,24 @@ class Simulation:
         names, proc_names = self.gear.channel_names(), self.procedure.channel_names()
         width = self.state.width
         at_proc = width + 2 + len(names)
+        full = at_proc + len(proc_names)   # a row: the state, the two brake demands, the gear's and the procedure's channels
         steps = math.ceil((s.time_limit_s + s.hold_after_stop_s) * s.rate_hz) + 2
         every = 1 if s.record_rate_hz is None else round(s.rate_hz / s.record_rate_hz)
-        row_limit = max(RECORD_BUDGET_BYTES // ((at_proc + len(proc_names)) * BYTES_PER_VALUE), 16)
+        row_limit = max(RECORD_BUDGET_BYTES // (full * BYTES_PER_VALUE), 16)
         capacity = min(steps // every + 4, row_limit)   # the kept rows, the stop and the last step
-        self._check_memory(capacity, at_proc + len(proc_names))
+        self._check_memory(capacity, full)
         if progress is None:
             progress = sys.stderr.isatty()
         bar = tqdm(total=round(s.time_limit_s), unit="s", desc=self.scenario.name, disable=not progress, leave=False,
                    delay=2.0)  # shown for a run that lasts more than 2 s (simulated seconds against the time limit)
-        self._run = _RunState(RowStore(at_proc + len(proc_names), capacity), names, proc_names, width, at_proc,
+        thinned = every > 1 or steps // every + 4 > row_limit   # some steps' rows may not be kept: track the extremes
+        lo, hi = extremes.new_extremes(full) if thinned else (None, None)
+        self._run = _RunState(RowStore(full, capacity), names, proc_names, width, at_proc,
                               s.time_limit_s, bar, every=every, row_limit=row_limit, dt=1.0 / s.rate_hz,
                               hold=s.hold_after_stop_s,
-                              scratch=np.empty(at_proc + len(proc_names)), spare=np.empty(at_proc + len(proc_names)),
-                              read=self.state.reader.read, plan=self.state.reader.plan, run=self.aircraft.fdm.run)
+                              scratch=np.empty(full), spare=np.empty(full),
+                              read=self.state.reader.read, plan=self.state.reader.plan, run=self.aircraft.fdm.run,
+                              lo=lo, hi=hi)
 
     def step(self) -> bool:
         """One JSBSim step of the coupled model at :attr:`time_s`: read the state, the procedure's
@@ -237,12 +242,16 @@ class Simulation:
         demand = self.procedure.step(t, row, speed, row[r.at_proc:])
         row[r.width], row[r.width + 1] = demand   # (two scalar stores: cheaper than a slice)
         self.gear.apply(demand, r.dt, row, row[r.width + 2:r.at_proc])
+        if r.lo is not None:   # a record that keeps fewer than every step: its peaks over every step
+            extremes.update(row, r.lo, r.hi)
         if not math.isfinite(speed):
             raise SimulationError(f"aircraft state diverged (ground speed NaN) at t = {t:.3f} s")
         r.k += 1
         if r.n_stop is None and self.procedure.ended(t, speed):
             self._keep_last()
             r.reason, r.n_stop = self.procedure.end_reason, len(r.rows)
+            if r.lo is not None:
+                r.at_stop = r.lo.copy(), r.hi.copy()
             r.t_end = t + r.hold  # keep the brakes on: held at rest?
             if r.hold == 0.0:
                 r.done = True
@@ -298,11 +307,13 @@ class Simulation:
         r, s = self._run, self.scenario.simulation
         self._keep_last()
         table, width, at_proc, n_stop = r.rows.array(), r.width, r.at_proc, r.n_stop
-        series = {**self.state.derive(table[:, :width], self.t0), "brake_demand": table[:, width],
-                  "brake_demand_right": table[:, width + 1], **dict(zip(r.names, table[:, width + 2:at_proc].T)),
-                  **dict(zip(r.proc_names, table[:, at_proc:].T))}
+        series = RunSeries({**self.state.derive(table[:, :width], self.t0), "brake_demand": table[:, width],
+                            "brake_demand_right": table[:, width + 1], **dict(zip(r.names, table[:, width + 2:at_proc].T)),
+                            **dict(zip(r.proc_names, table[:, at_proc:].T))}, extremes=self._extremes(r.lo, r.hi))
         series.update(self.gear.derived_series(series))
-        to_stop = {k: v[:n_stop] for k, v in series.items()} if n_stop else series
+        to_stop = series
+        if n_stop:
+            to_stop = RunSeries({k: v[:n_stop] for k, v in series.items()}, extremes=self._extremes(*r.at_stop))
         proc = self.procedure
         summary = summarise(self.scenario, to_stop, r.reason, proc.events(), proc.cut_times_s(), self.left_main)
         summary.update(proc.summary())
@@ -321,6 +332,17 @@ class Simulation:
         explain_checks(self.scenario, summary, to_stop)
         summary["meta"] = meta_block(self.scenario.model_dump(), self.aircraft.source, self.aircraft.copy.tree.getroot())
         return Result(self.scenario, series, summary, r.reason)
+
+    def _extremes(self, lo: np.ndarray | None, hi: np.ndarray | None) -> dict[str, tuple[float, float]]:
+        """The run's extremes over every step (gear_plugin.extremes) per SI channel of one column: the
+        state's single-column channels, the brake demands, the gear's and the procedure's channels."""
+        if lo is None:
+            return {}
+        r = self._run
+        columns = {**self.state.single_columns(), "brake_demand": (r.width, 1.0), "brake_demand_right": (r.width + 1, 1.0),
+                   **{name: (r.width + 2 + k, 1.0) for k, name in enumerate(r.names)},
+                   **{name: (r.at_proc + k, 1.0) for k, name in enumerate(r.proc_names)}}
+        return extremes.si_extremes(lo, hi, columns)
 
     def _check_memory(self, rows: int, width: int) -> None:
         """A run whose record could not fit in the memory available is refused before it starts (one line)."""
@@ -360,6 +382,9 @@ class _RunState:
     read: Callable = None               # the state reader (AircraftState.reader): read(plan, row)
     plan: object = None
     run: Callable = None                # the FGFDMExec's run (bound once)
+    lo: np.ndarray | None = None        # running extremes of the row (gear_plugin.extremes), None: every step kept
+    hi: np.ndarray | None = None
+    at_stop: tuple = (None, None)       # (lo, hi) at the stop
     reason: str = "time_limit"
     n_stop: int | None = None
     done: bool = False
@@ -419,8 +444,8 @@ def summarise(sc: Scenario, ts: dict[str, np.ndarray], reason: str, events: dict
         "cross_position_left_main_m": float(ts[f"cross_{left_main}_m"][-1]),
         "cross_track_cg_m": float(ts["cross_cg_m"][-1]),
         "max_abs_cross_track_any_gear_m": max_cross,
-        "max_abs_lateral_accel_cg_mps2": float(np.max(np.abs(ts["lateral_accel_cg_mps2"]))),
-        "max_speed_mps": float(np.max(v)),
+        "max_abs_lateral_accel_cg_mps2": series_abs_max(ts, "lateral_accel_cg_mps2"),
+        "max_speed_mps": series_max(ts, "ground_speed_mps"),
         "runway_excursion": bool(max_cross > half_width or max_along > sc.runway.length_m),
     }
     if stopped and onset_s is not None:

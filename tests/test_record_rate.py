@@ -36,6 +36,27 @@ def test_a_decimated_record_is_every_nth_row_of_the_full_one_and_the_stop(every)
         assert kept.summary[key] == full.summary[key]   # from the rows kept in both
 
 
+def _peaks(summary: dict) -> dict:
+    """The summary's peaks of recorded channels (gear_plugin.extremes): speed, lateral acceleration,
+    brake temperatures, gear loads, actuator power, request and winding temperature."""
+    actuators = {w: (a["peak_power_w"], a["peak_request_w"], a["peak_winding_temperature_k"])
+                 for w, a in summary["brake_actuators"].items()}
+    loads = {u: {k: v for k, v in d.items() if k != "vertical_load_factor"} for u, d in summary["gear_peak_loads_n"].items()}
+    return {"speed": summary["max_speed_mps"], "lateral": summary["max_abs_lateral_accel_cg_mps2"],
+            "temperature": summary["peak_brake_temperature_k"], "loads": loads, "actuators": actuators}
+
+
+@pytest.mark.parametrize("every", [10])
+def test_a_decimated_record_summarises_the_peaks_of_every_step(every):
+    """The paper RTO recorded at 20 Hz gives the same peaks, bit for bit, as the run recorded at every
+    step (the reference), although its kept rows miss the lateral-acceleration peak."""
+    full = _run([])
+    kept = _run([f"simulation.record_rate_hz={200.0 / every!r}"])
+    assert _peaks(kept.summary) == _peaks(full.summary)
+    from_rows = float(np.max(np.abs(kept.timeseries["lateral_accel_cg_mps2"])))
+    assert from_rows < full.summary["max_abs_lateral_accel_cg_mps2"]   # what the rows alone would say
+
+
 def test_a_record_reaching_its_budget_is_thinned_to_every_other_row(monkeypatch):
     """With the budget cut to B = n // 3 rows of a run of n steps, the record is thinned twice (at steps
     ~B and ~2B; the next would be at ~4B > n): the rows kept are the full record's at every 4th step,
@@ -55,6 +76,7 @@ def test_a_record_reaching_its_budget_is_thinned_to_every_other_row(monkeypatch)
     for name, series in full.timeseries.items():
         assert np.array_equal(thinned.timeseries[name], series[rows], equal_nan=True), name
     assert thinned.summary["accelerate_stop_distance_m"] == full.summary["accelerate_stop_distance_m"]
+    assert _peaks(thinned.summary) == _peaks(full.summary)
 
 
 def test_the_longest_run_allowed_allocates_no_more_than_the_budget():

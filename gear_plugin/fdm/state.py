@@ -99,6 +99,14 @@ class AircraftState:
         out.update(self._thrusts(c[SETTINGS_AT + len(self.engine_names):self.gear_at]))
         return out
 
+    def single_columns(self) -> dict[str, tuple[int, float]]:
+        """The SI channels of :meth:`derive` that are one raw column times a positive factor, name →
+        (column, factor): their peaks over every step follow from the column's (gear_plugin.extremes)."""
+        out = {"ground_speed_mps": (VG, units.FT), "lateral_accel_cg_mps2": (NY, units.G0), "u_body_mps": (U, units.FT)}
+        thrust_at = SETTINGS_AT + len(self.engine_names)
+        out.update({f"thrust_{name}_n": (thrust_at + k, units.LBF) for k, name in enumerate(self.engine_names)})
+        return out
+
     def _thrusts(self, lbf: np.ndarray) -> dict[str, np.ndarray]:
         """thrust_<name>_n per engine and the side sums thrust_left_n, thrust_right_n, N."""
         per = {name: units.lbf_to_n(col) for name, col in zip(self.engine_names, lbf)}

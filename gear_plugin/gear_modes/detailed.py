@@ -45,6 +45,7 @@ from gear_plugin.electrical import brake_supply, shares
 from gear_plugin.errors import SimulationError as DivergenceError
 from gear_plugin.far25_wet import ANTISKID_EFFICIENCY, tyre_surface
 from gear_plugin.fmi import build_fmu_component, is_fmu_variant
+from gear_plugin.extremes import series_abs_max, series_max, series_min, series_nanmax
 from gear_plugin.fdm import contact
 from gear_plugin.fdm.model import AircraftModel
 from gear_plugin.fdm.native import NodeWriter
@@ -407,7 +408,7 @@ class DetailedGear:
             } for w in self.wheels},
             "brake_energy_j": {w.name: w.station.brake.energy_j for w in braked},
             "brake_rated_energy_j": {w.name: w.station.brake.p["rated_energy"] for w in braked},
-            "peak_brake_temperature_k": {w.name: float(np.max(series[f"{w.name}_temperature_k"])) for w in braked},
+            "peak_brake_temperature_k": {w.name: series_max(series, f"{w.name}_temperature_k") for w in braked},
             "brake_thermal": {w.name: w.station.brake.after_stop() for w in braked if hasattr(w.station.brake, "after_stop")},
             "antiskid_reference": self.sc.gear.antiskid_reference,
             "antiskid_efficiency": {w.name: self._efficiency(w, series, peaks) for w in braked},
@@ -494,9 +495,9 @@ class DetailedGear:
         out = {}
         for i in self._units:
             u = self._slugs[i]
-            drag, vertical = series[f"{u}_drag_load_n"], float(np.max(series[f"{u}_gear_load_n"]))
-            out[u] = {"drag": max(float(np.max(drag)), 0.0), "spring_back": max(float(np.max(-drag)), 0.0),
-                      "side": float(np.max(np.abs(series[f"{u}_side_load_n"]))), "vertical": vertical,
+            drag, vertical = f"{u}_drag_load_n", series_max(series, f"{u}_gear_load_n")
+            out[u] = {"drag": max(series_max(series, drag), 0.0), "spring_back": max(-series_min(series, drag), 0.0),
+                      "side": series_abs_max(series, f"{u}_side_load_n"), "vertical": vertical,
                       "static": self._static_n[i], "vertical_load_factor": vertical / self._static_n[i]}
         return out
 
@@ -522,18 +523,17 @@ class DetailedGear:
 def actuator_record(act, series: dict[str, np.ndarray], wheel: str) -> dict:
     """The summary entry of one brake's actuator (see DetailedGear._actuators); None where the
     actuator does not tell (an FMU or a plug-in without ``supply``)."""
-    power = series[f"{wheel}_actuator_power_w"]
-    winding = series[f"{wheel}_winding_temperature_k"]
     supply = getattr(act, "supply", None)
     drawn, requested = supply()[:2] if supply is not None else (0.0, 0.0)
     record = {"energy_j": float(drawn), "energy_shed_j": float(requested - drawn),
-              "peak_power_w": float(np.max(power)), "peak_request_w": float(np.max(series[f"{wheel}_actuator_request_w"])),
-              "peak_winding_temperature_k": float(np.nanmax(winding)) if np.any(np.isfinite(winding)) else None,
+              "peak_power_w": series_max(series, f"{wheel}_actuator_power_w"),
+              "peak_request_w": series_max(series, f"{wheel}_actuator_request_w"),
+              "peak_winding_temperature_k": series_nanmax(series, f"{wheel}_winding_temperature_k"),
               "rms_bus_current_a": None, "source_energy_j": None, "losses_j": None, "stored_j": None,
               "balance_residual": None, "mass_kg": None, "mass_breakdown_kg": None}
     voltage = getattr(act, "p", {}).get("bus_voltage")
     if voltage is not None:
-        record["rms_bus_current_a"] = float(np.sqrt(np.mean((power / voltage) ** 2)))
+        record["rms_bus_current_a"] = float(np.sqrt(np.mean((series[f"{wheel}_actuator_power_w"] / voltage) ** 2)))
     try:                                     # the built-in models' mass (an FMU or a plug-in: None)
         record["mass_kg"], record["mass_breakdown_kg"], _ = actuator_mass(act)
     except ComponentError:
