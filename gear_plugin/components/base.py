@@ -55,7 +55,9 @@ from __future__ import annotations
 
 import importlib
 import math
+import os
 import sys
+import time
 from dataclasses import dataclass, field
 from enum import IntEnum
 from importlib import metadata, resources
@@ -211,9 +213,42 @@ def _load_models() -> None:
             _DATA_ROOTS.append((where, data))
 
 
+# kind -> (the folders' modification times, its variant files): a run builds ~30 components, and
+# listing their folders each time was a tenth of a run's start-up (issue 28); a file added, removed or
+# renamed changes its folder's time, and the list is made again
+_LISTED: dict[str, tuple[tuple, dict[str, tuple[Traversable, str]]]] = {}
+RACY_NS = 2_000_000_000   # a folder modified less than this before its listing is listed again next time, ns
+
+
+def _folder_times(kind: str) -> tuple | None:
+    """(folder, st_mtime_ns) of each data root's ``kind`` folder; None if one is not a folder on disk."""
+    out = []
+    for _, root in _DATA_ROOTS:
+        try:
+            out.append((str(root / kind), os.stat(root / kind).st_mtime_ns))
+        except FileNotFoundError:
+            out.append((str(root / kind), None))
+        except (TypeError, OSError):
+            return None
+    return tuple(out)
+
+
 def _variant_files(kind: str) -> dict[str, tuple[Traversable, str]]:
     """variant name -> (file, origin) of every variant of ``kind``; a name defined twice is an error."""
     _load_models()
+    times = _folder_times(kind)
+    listed = _LISTED.get(kind)
+    if listed is not None and times is not None and listed[0] == times:
+        return listed[1]
+    out = _list_variant_files(kind)
+    recent = times is None or any(t is not None and time.time_ns() - t < RACY_NS for _, t in times)
+    if not recent:   # (a folder changed within the clock's granularity of now could change again unseen)
+        _LISTED[kind] = (times, out)
+    return out
+
+
+def _list_variant_files(kind: str) -> dict[str, tuple[Traversable, str]]:
+    """The variant files of ``kind`` in every data root (see :func:`_variant_files`)."""
     out: dict[str, tuple[Traversable, str]] = {}
     for origin, root in _DATA_ROOTS:
         folder = root / kind

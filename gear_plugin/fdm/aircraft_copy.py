@@ -222,12 +222,17 @@ def unique_contact_names(root: etree._Element) -> list[str]:
 STRUT_TAGS = ("spring_coeff", "damping_coeff", "damping_coeff_rebound")
 
 
-def gate_strut(root: etree._Element, index: int, table_ft_lbf: list[tuple[float, float]], gate: str) -> None:
+def table_data(table_ft_lbf: list[tuple[float, float]]) -> str:
+    """The ``<tableData>`` text of (penetration ft, load lbf) rows, each float in its shortest exact repr."""
+    return "".join(f"\n{x!r} {f!r}" for x, f in table_ft_lbf) + "\n"
+
+
+def gate_strut(root: etree._Element, index: int, table: str, gate: str) -> None:
     """Replace the spring and damper of contact ``index`` (0-based <contact> order, = gear/unit[index])
     by ``<strut_force>`` = −gate × table(compression-ft), lbf: JSBSim's FGLGear then uses that function
-    instead of k·x + b·ẋ. ``table_ft_lbf`` is the static load (lbf, ≥ 0) against the penetration (ft),
-    ``gate`` a property declared here with value 1 (the ground trim finds the static equilibrium on
-    the table); the caller sets it to 0 after the trim, when its own strut force takes over."""
+    instead of k·x + b·ẋ. ``table`` (:func:`table_data`) is the static load (lbf, ≥ 0) against the
+    penetration (ft), ``gate`` a property declared here with value 1 (the ground trim finds the static
+    equilibrium on the table); the caller sets it to 0 after the trim, when its own strut force takes over."""
     contact = root.findall("./ground_reactions/contact")[index]
     for tag in STRUT_TAGS:
         for elem in contact.findall(tag):
@@ -235,9 +240,9 @@ def gate_strut(root: etree._Element, index: int, table_ft_lbf: list[tuple[float,
     product = etree.SubElement(etree.SubElement(etree.SubElement(contact, "strut_force"), "function"), "product")
     etree.SubElement(product, "property").text = gate
     etree.SubElement(product, "value").text = "-1.0"
-    table = etree.SubElement(product, "table")
-    etree.SubElement(table, "independentVar").text = f"gear/unit[{index}]/compression-ft"
-    etree.SubElement(table, "tableData").text = "".join(f"\n{x!r} {f!r}" for x, f in table_ft_lbf) + "\n"
+    data = etree.SubElement(product, "table")
+    etree.SubElement(data, "independentVar").text = f"gear/unit[{index}]/compression-ft"
+    etree.SubElement(data, "tableData").text = table
     reactions = root.find("ground_reactions")
     if not any(e.text == gate for e in reactions.findall("property")):
         declaration = etree.Element("property", value="1.0")

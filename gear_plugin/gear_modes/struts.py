@@ -35,11 +35,24 @@ from lxml import etree
 from gear_plugin import units
 from gear_plugin.components.struts import OleoPneumaticStrut
 from gear_plugin.fdm import contact
-from gear_plugin.fdm.aircraft_copy import gate_strut
+from gear_plugin.fdm.aircraft_copy import gate_strut, table_data
 from gear_plugin.scenario import ScenarioError
 
 GATE = "gp/struts/trim"     # 1: JSBSim's strut_force = our static curve (ground trim); 0: the run
 TABLE_POINTS = 401          # static-curve table of the trim, points
+
+
+_GATE_TABLES: dict[tuple, str] = {}   # strut model and parameters → its trim table's text: the same strut in every run of a study
+
+
+def _gate_table(strut) -> str:
+    """The trim table of ``strut`` (aircraft_copy.table_data): its static curve, TABLE_POINTS loads from 0 to
+    1.2 × its gas force at full stroke, in ft and lbf (formatted once per strut parameters)."""
+    key = (type(strut).__qualname__, tuple(sorted(strut.p.items())))
+    if key not in _GATE_TABLES:
+        top = 1.2 * strut.gas_force(strut.p["max_stroke"])
+        _GATE_TABLES[key] = table_data([(units.m_to_ft(d), f / units.LBF) for d, f in strut.static_table(TABLE_POINTS, top)])
+    return _GATE_TABLES[key]
 
 
 class GearStruts:
@@ -59,9 +72,7 @@ class GearStruts:
     def edit(self, root: etree._Element) -> None:
         """Gate the springs of the strut units onto their static curves (sequence step 1)."""
         for i, strut in self.by_index.items():
-            top = 1.2 * strut.gas_force(strut.p["max_stroke"])
-            table = [(units.m_to_ft(d), f / units.LBF) for d, f in strut.static_table(TABLE_POINTS, top)]
-            gate_strut(root, i, table, GATE)
+            gate_strut(root, i, _gate_table(strut), GATE)
 
     def bind(self, ctx: np.ndarray, indices: list[int], props) -> None:
         """Fill the strut segment of ``ctx`` (fdm/contact.py :func:`new_context`) for the units ``indices`` (ctx
