@@ -1,6 +1,8 @@
 """Continued take-off procedure (gear_plugin/procedures/takeoff.py) on the 6-DoF aircraft."""
 from __future__ import annotations
 
+import json
+
 import numpy as np
 import pytest
 
@@ -43,6 +45,17 @@ def test_rotation_lift_off_and_screen_height(aeo):
     checks = {c["name"]: c for c in s["checks"]}                       # the take-off's own checks, not the RTO's
     assert set(checks) == {"takeoff_distance", "ground_lateral_excursion"}
     assert checks["takeoff_distance"]["value"] == s["takeoff_distance_m"] and checks["takeoff_distance"]["passed"]
+
+
+def test_distances_are_the_cg_track_as_plain_floats(aeo):
+    """The take-off distance is the CG's along-track travel from brake release to the screen, as the
+    time series' runway frame gives it (fdm/state.py derive, vectorised), and a Python float: a numpy
+    scalar from the state row would make the BFL's comparisons numpy booleans, which JSON refuses."""
+    s, along = aeo.summary, aeo.timeseries["along_cg_m"]
+    assert s["takeoff_distance_m"] == pytest.approx(along[-1] - along[0], rel=1e-12)
+    assert type(s["takeoff_distance_m"]) is float and type(s["lift_off_distance_m"]) is float
+    assert type(s["takeoff_distance_m"] <= 2500.0) is bool
+    json.dumps(s, allow_nan=False)
 
 
 def test_ground_roll_to_vr_matches_point_mass(aeo):

@@ -5,7 +5,9 @@ that is not the gear's own (engine cuts and throttles, brake demand, spoilers, r
 steering orders through its pilot) and the run's end condition. The aircraft and the gear are the
 same for every procedure; a rejected take-off, a continued take-off and a landing differ only here.
 
-Order of the calls (t: s after brake release; ``raw``: the aircraft state row, fdm/state.py):
+Order of the calls (t: s after brake release; ``raw``: the aircraft state row, fdm/state.py, a float64
+array: a value kept for the summary is taken as a Python float, ``raw.item(i)``, since numpy
+scalars compare to numpy booleans, which JSON does not write):
 
 1. ``bind(aircraft, gear, t0)`` once the aircraft, its engines and the gear mode are built;
 2. per JSBSim step: ``step(t, raw, speed, record) -> (left, right)`` brake demand (0..1); writes

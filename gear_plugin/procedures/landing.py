@@ -109,7 +109,7 @@ class Landing:
         return list(self.CHANNELS) + (self.pilot.channel_names() if self.pilot is not None else [])
 
     def step(self, t: float, raw: np.ndarray, speed: float, record: np.ndarray) -> tuple[float, float]:
-        self._along = self._frame.along_cross(units.ft_to_m(raw[N]), units.ft_to_m(raw[E]))[0]
+        self._along = self._frame.along_cross(units.ft_to_m(raw.item(N)), units.ft_to_m(raw.item(E)))[0]
         height = self._height_m(raw) if self._t_td is None else 0.0
         if self._along_50 is None and self.p.start_height_m >= SCREEN_M and height <= SCREEN_M:
             self._along_50 = self._along
@@ -144,7 +144,7 @@ class Landing:
 
     def _touchdown(self, t: float, raw: np.ndarray, speed: float) -> None:
         """Main-gear contact: record it, schedule derotation, spoilers, reversers and brakes."""
-        self._t_td, self._theta_td = t, raw[THETA]
+        self._t_td, self._theta_td = t, raw.item(THETA)
         self.timeline.record("touchdown", t)
         self.timeline.record("first_action", t)
         self._v.update(touchdown_time_s=t, touchdown_ground_speed_mps=speed,

@@ -78,7 +78,7 @@ class ContinuedTakeoff:
 
     def step(self, t: float, raw: np.ndarray, speed: float, record: np.ndarray) -> tuple[float, float]:
         cas = units.ft_to_m(self._cas.get_double_value())
-        along, cross = self._frame.along_cross(units.ft_to_m(raw[N]), units.ft_to_m(raw[E]))
+        along, cross = self._frame.along_cross(units.ft_to_m(raw.item(N)), units.ft_to_m(raw.item(E)))
         if self._x0 is None:
             self._x0, self._y0 = along, cross
         if self.timeline.times["lift_off"] is None:   # FAR 25.149(e): the deviation on the ground
@@ -86,7 +86,7 @@ class ContinuedTakeoff:
         if self._failed is not None and self.timeline.times["engine_failure"] is None and cas >= self.p.v_ef_mps:
             self._fail(t, cas)
         if self._t_r is None and cas >= self.to.v_r_mps:
-            self._t_r, self._theta0 = t, raw[THETA]
+            self._t_r, self._theta0 = t, raw.item(THETA)
             self._v["v_r_cas_mps"], self._v["v_r_ground_mps"] = cas, speed
             self.timeline.record("rotation", t)
         theta_c = self._pitch(t, raw) if self._t_r is not None else raw[THETA]
