@@ -43,9 +43,9 @@ from gear_plugin.components.steering import ANGLE, TORQUE, SteeringModel
 from gear_plugin.components.wheel import WheelBank, WheelStation
 from gear_plugin.electrical import brake_supply, shares
 from gear_plugin.errors import SimulationError as DivergenceError
+from gear_plugin.extremes import series_abs_max, series_max, series_min, series_nanmax
 from gear_plugin.far25_wet import ANTISKID_EFFICIENCY, tyre_surface
 from gear_plugin.fmi import build_fmu_component, is_fmu_variant
-from gear_plugin.extremes import series_abs_max, series_max, series_min, series_nanmax
 from gear_plugin.fdm import contact
 from gear_plugin.fdm.model import AircraftModel
 from gear_plugin.fdm.native import NodeWriter
