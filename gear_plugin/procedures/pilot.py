@@ -129,7 +129,7 @@ class GroundPilot:
     def step(self, t: float, raw: np.ndarray, speed: float, demand: float, record: np.ndarray) -> tuple[float, float]:
         """Set pedals, tiller and rudder for the next step; return the (left, right) brake demand."""
         p = self.p
-        _, cross = self._frame.along_cross(units.ft_to_m(raw.item(N)), units.ft_to_m(raw.item(E)))
+        _, cross = self._frame.along_cross(units.ft_to_m(raw[N]), units.ft_to_m(raw[E]))
         psi_e = math.remainder(raw[PSI] - self._psi_rwy, math.tau)
         e = self.error(cross, psi_e, speed)
         if p.crossover_rad_s is not None:
