@@ -26,6 +26,7 @@ from gear_plugin.checks import evaluate_checks
 from gear_plugin.errors import SimulationError
 from gear_plugin.explain import explain_checks
 from gear_plugin.extremes import RunSeries, series_abs_max, series_max
+from gear_plugin.fdm import reuse
 from gear_plugin.fdm.model import AircraftModel
 from gear_plugin.fdm.state import TIME, VG, AircraftState
 from gear_plugin.gear_modes import GearMode, make_gear_mode
@@ -245,7 +246,7 @@ class Simulation:
         if r.lo is not None:   # a record that keeps fewer than every step: its peaks over every step
             extremes.update(row, r.lo, r.hi)
         if not math.isfinite(speed):
-            raise SimulationError(f"aircraft state diverged (ground speed NaN) at t = {t:.3f} s")
+            raise SimulationError(f"aircraft state diverged (ground speed NaN) at t = {t:.3f} s" + self._origin())
         r.k += 1
         if r.n_stop is None and self.procedure.ended(t, speed):
             self._keep_last()
@@ -261,6 +262,12 @@ class Simulation:
             r.bar.update(int(t) - r.shown)
             r.shown = int(t)
         return True
+
+    def _origin(self) -> str:
+        """Where the run's aircraft came from, for a divergence message: '' when loaded for this run."""
+        if not self.aircraft.reused:
+            return ""
+        return f" (aircraft reused from an earlier run in this process; {reuse.NO_REUSE_ENV}=1 loads it afresh)"
 
     def _thin(self) -> None:
         """Halve the record's rate: keep the rows of the steps that are multiples of twice ``every`` (and

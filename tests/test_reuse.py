@@ -15,7 +15,9 @@ import numpy as np
 import pytest
 
 from gear_plugin import load_scenario
+from gear_plugin.errors import SimulationError
 from gear_plugin.fdm import reuse
+from gear_plugin.fdm.state import VG
 from gear_plugin.paths import data_dir
 from gear_plugin.simulation import Simulation
 
@@ -125,3 +127,28 @@ def test_user_stepping_does_not_hand_back_its_aircraft(monkeypatch):
     sim.finish()
     sim.close()
     assert not reuse._IDLE
+
+
+@pytest.mark.parametrize("reused", [False, True])
+def test_a_divergence_says_whether_the_aircraft_was_reused(monkeypatch, reused):
+    """The divergence message names the quantity and the time, and a reused aircraft with the switch that
+    loads it afresh (a run that diverges only there points at the reuse, not at the physics)."""
+    calm = data_dir("scenarios") / "rto_calm_jsbsim.toml"
+    short = ["simulation.time_limit_s=0.1"]
+    monkeypatch.setenv(reuse.NO_REUSE_ENV, "0" if reused else "1")
+    reuse.clear()
+    _run([], calm, short)
+    sim = Simulation(load_scenario(calm, short))
+    try:
+        sim.start()
+        read = sim._run.read
+
+        def nan_speed(plan, row):   # the state read with the ground speed made NaN
+            read(plan, row)
+            row[VG] = np.nan
+        sim._run.read = nan_speed
+        with pytest.raises(SimulationError, match=r"ground speed NaN\) at t = 0\.000 s") as err:
+            sim.step()
+        assert sim.aircraft.reused is reused and (reuse.NO_REUSE_ENV in str(err.value)) is reused
+    finally:
+        sim.close()

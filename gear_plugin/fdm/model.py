@@ -153,6 +153,7 @@ class AircraftModel:
                 self.copy, [self.source.systems_dir, data_dir("systems"), self.source.engine_dir],
                 scenario.simulation.rate_hz)
             self._loaded = reuse.take(self._key)
+            self.reused = self._loaded is not None   # (named in a divergence message)
             if self._loaded is None:
                 self.copy.write()
                 self._load_and_initialise()
