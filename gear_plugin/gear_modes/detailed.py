@@ -248,7 +248,6 @@ class DetailedGear:
         self.struts.bind(self._ctx, units_, p)
         self._bind_legs(units_)
         self._substeps = self.sc.gear.substeps
-        self._dt = math.nan   # the step last written to ctx[contact.DT] (apply)
         self._bind_steering()
         self.ac.fdm["fcs/steer-cmd-norm"] = 0.0
 
@@ -330,8 +329,7 @@ class DetailedGear:
         step's channels (as :meth:`channel_names`) into ``record``, set the forces for the next JSBSim step."""
         ctx, tab = self._ctx, self._tab
         ctx[contact.DEMAND_L], ctx[contact.DEMAND_R] = demand
-        if dt != self._dt:   # (a run keeps its step: set once)
-            ctx[contact.DT] = self._dt = dt
+        ctx[contact.DT] = dt
         if self._strut_units:
             ctx[self._strut_at] = [u.get_body_z_force() for u in self._strut_units]
         if self._at_onset is None and (demand[0] > 0.0 or demand[1] > 0.0):
