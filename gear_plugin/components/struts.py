@@ -46,6 +46,7 @@ import numpy as np
 from gear_plugin.components.base import Component, ComponentError, register
 from gear_plugin.jit import kernel, state_field
 from gear_plugin.components.params import Param, Parameters, Rule, layout, vector
+from gear_plugin.memo import remembered
 
 
 class Strut(Protocol):
@@ -113,6 +114,7 @@ STROKE_TOLERANCE = 1e-11   # m, Newton step at which the stroke counts as conver
 NEWTON_BEFORE_BISECTION = 12   # iterations after which a two-sided bracket is bisected: Newton can cycle across
                                # the kink of the travel stop at s = 0 without closing in (estimate; normal steps take < 8)
 _STATIC_TABLES: dict[tuple[bytes, int, float], list[tuple[float, float]]] = {}   # (parameters, n, max load) -> table
+TABLES_KEPT = 16   # static tables kept at most (gear_plugin.memo), here and as trim-table text (gear_modes/struts.py), -
 
 
 @kernel
@@ -352,10 +354,9 @@ class OleoPneumaticStrut(Component):
         if not (isinstance(n, int) and n >= 2 and max_load_n > 0.0):
             raise ComponentError(f"strut static_table: n = {n!r}, max_load_n = {max_load_n!r}; "
                                  "allowed: integer n >= 2, max_load_n > 0")
-        key = (self._pv.tobytes(), n, max_load_n)
-        if key not in _STATIC_TABLES:   # the same strut in every run of a study: computed once
-            _STATIC_TABLES[key] = [(sum(self.static(f)), f) for f in (max_load_n * k / (n - 1) for k in range(n))]
-        return list(_STATIC_TABLES[key])
+        table = remembered(_STATIC_TABLES, (self._pv.tobytes(), n, max_load_n),   # the same strut in every run of a study
+                           lambda: [(sum(self.static(f)), f) for f in (max_load_n * k / (n - 1) for k in range(n))], TABLES_KEPT)
+        return list(table)
 
     # -- dynamics ---------------------------------------------------------------------------------
     def reset(self, penetration_m: float) -> None:

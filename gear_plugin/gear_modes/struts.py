@@ -33,26 +33,26 @@ import numpy as np
 from lxml import etree
 
 from gear_plugin import units
-from gear_plugin.components.struts import OleoPneumaticStrut
+from gear_plugin.components.struts import TABLES_KEPT, OleoPneumaticStrut
 from gear_plugin.fdm import contact
 from gear_plugin.fdm.aircraft_copy import gate_strut, table_data
+from gear_plugin.memo import remembered
 from gear_plugin.scenario import ScenarioError
 
 GATE = "gp/struts/trim"     # 1: JSBSim's strut_force = our static curve (ground trim); 0: the run
 TABLE_POINTS = 401          # static-curve table of the trim, points
 
 
-_GATE_TABLES: dict[tuple, str] = {}   # strut model and parameters → its trim table's text: the same strut in every run of a study
+_GATE_TABLES: dict[tuple, str] = {}   # strut model and parameters → its trim table's text (≈ 16 kB; 0.6 ms to make)
 
 
 def _gate_table(strut) -> str:
     """The trim table of ``strut`` (aircraft_copy.table_data): its static curve, TABLE_POINTS loads from 0 to
     1.2 × its gas force at full stroke, in ft and lbf (formatted once per strut parameters)."""
-    key = (type(strut).__qualname__, tuple(sorted(strut.p.items())))
-    if key not in _GATE_TABLES:
+    def make() -> str:
         top = 1.2 * strut.gas_force(strut.p["max_stroke"])
-        _GATE_TABLES[key] = table_data([(units.m_to_ft(d), f / units.LBF) for d, f in strut.static_table(TABLE_POINTS, top)])
-    return _GATE_TABLES[key]
+        return table_data([(units.m_to_ft(d), f / units.LBF) for d, f in strut.static_table(TABLE_POINTS, top)])
+    return remembered(_GATE_TABLES, (type(strut), tuple(sorted(strut.p.items()))), make, TABLES_KEPT)
 
 
 class GearStruts:

@@ -278,3 +278,28 @@ def test_drop_rig_command_prints_and_plots(tmp_path, capsys):
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert "efficiency" in capsys.readouterr().out
     assert main(["--strut", "nope"]) == 2
+
+
+
+def test_the_trim_tables_kept_are_bounded_and_each_is_its_struts_gas_curve(monkeypatch):
+    """gear_modes/struts.py keeps the trim table of each strut parameter set (a study repeats them), and
+    components/struts.py the static table under it, each at most TABLES_KEPT (gear_plugin.memo). Each
+    table's row (penetration, load) above the preload is the closed-form gas force at the stroke
+    left after the tyre's deflection."""
+    from gear_plugin import units
+    from gear_plugin.components import struts as component
+    from gear_plugin.gear_modes import struts
+
+    monkeypatch.setattr(struts, "_GATE_TABLES", {})
+    monkeypatch.setattr(component, "_STATIC_TABLES", {})
+    v = values("a320_main")
+    for k in range(component.TABLES_KEPT + 4):
+        p = {**v, "gas_pressure": v["gas_pressure"] * (1.0 + 0.01 * k)}
+        strut = build("strut", "a320_main", {"gas_pressure": p["gas_pressure"]})
+        text = struts._gate_table(strut)
+        assert len(struts._GATE_TABLES) <= component.TABLES_KEPT and len(component._STATIC_TABLES) <= component.TABLES_KEPT
+        rows = [tuple(map(float, line.split())) for line in text.split("\n") if line]
+        assert len(rows) == struts.TABLE_POINTS
+        for x_ft, f_lbf in rows[100:400:100]:   # loads between the preload gas(p, 0) and gas(p, max_stroke)
+            load = f_lbf * units.LBF
+            assert gas(p, x_ft * units.FT - strut.tyre_deflection(load)) == pytest.approx(load, rel=1e-7)
